@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "tirewear/common/warnings.h"
 #include "tirewear/sim/rig.h"
 #include "tirewear/sim/scenario.h"
 
@@ -111,6 +112,7 @@ struct RunResult {
   std::vector<double> timeseries;             ///< rows x columns, row-major
   ProjectionResult projection;                ///< summed over the tires
   MultiAxleResult multi_axle;                 ///< rig.type = "multi_axle" only
+  common::WarningList warnings;               ///< what the run noticed (common/warnings.h)
 };
 
 struct RunOptions {

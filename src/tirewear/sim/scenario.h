@@ -172,11 +172,15 @@ struct SimulationConfig {
   /// Axle: the contact patch (slip solve) is evaluated every patch_time_step [s] and held in
   /// between, while the suspension runs at time_step; 0 = every step.
   double patch_time_step = 0.0;
+  /// Bound on the memory a run may allocate for its state and records [MiB]; the estimate is
+  /// made before allocating and a scenario beyond it is refused naming this key
+  /// ([simulation] max_memory_mb).
+  double max_memory_mb = 4096.0;
 };
 
 struct OutputConfig {
   std::string directory;         ///< "" = results/<scenario name>
-  double timeseries_rate = 1.0;  ///< rows per simulated second [Hz], > 0
+  double timeseries_rate = 1.0;  ///< rows per simulated second [Hz]; 0 = no timeseries.csv
   bool progress = true;          ///< progress line on a terminal
 };
 
