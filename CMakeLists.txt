@@ -94,7 +94,8 @@ if(TIREWEAR_BUILD_TESTS)
       target_compile_definitions(${pkg}_tests PRIVATE
         TIREWEAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         TIREWEAR_BINARY="$<TARGET_FILE:tirewear>"
-        TIREWEAR_DEFAULT_DATA_DIR="${TIREWEAR_DATA_DIR}")
+        TIREWEAR_DEFAULT_DATA_DIR="${TIREWEAR_DATA_DIR}"
+        TIREWEAR_VERSION="${PROJECT_VERSION}")
       add_dependencies(${pkg}_tests tirewear)
       # jobs/ runs whole scenarios: labelled "scenario" so the sanitizer build can skip them.
       if(pkg STREQUAL "jobs")

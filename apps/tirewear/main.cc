@@ -1,10 +1,12 @@
 // tirewear: command-line front end.
-//   tirewear run [SCENARIO] [--output DIR] [--dump-scenario]
+//   tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]
 //   tirewear calibrate SCENARIO (--phase NAME --mass-g M | --projected-mass-g M)
-//                      [--write FILE] [--output DIR]
+//                      [--write FILE] [--output DIR] [--no-timeseries]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
+//   tirewear --version | --help | SUBCOMMAND --help
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
-// Exit codes: 0 success, 1 runtime failure, 2 bad input (message names file, line and key).
+// Exit codes: 0 success, 1 runtime failure, 2 bad input or a usage error (the message names
+// file, line and key; a usage error prints the usage line).
 // A sweep whose cases ran exits 0 even when some cases failed (their count on stderr).
 
 #include <fmt/format.h>
@@ -17,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "tirewear/default_scenario.h"
@@ -42,23 +45,33 @@ sim::Scenario LoadScenario(const std::string& path) {
   return io::ReadScenarioFile(path);
 }
 
-/// A progress line on stderr, only on a terminal and only once a run has taken 2 s.
+/// A progress line on stderr, only on a terminal and only once a run has taken 2 s: a bar, the
+/// phase being simulated and the wall time left (extrapolated from the fraction done). Clear()
+/// wipes it before anything else is printed.
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)) {}
-  ~ProgressLine() {
-    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+  ~ProgressLine() { Clear(); }
+  void Clear() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
   }
-  void operator()(double fraction) {
+  void operator()(double fraction, std::string_view phase = {}) {
     if (!enabled_) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (elapsed < 2.0) return;
     shown_ = true;
-    const int width = 40;
+    const int width = 30;
+    fraction = std::clamp(fraction, 0.0, 1.0);
     const int filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r[%-*.*s] %3.0f%% %.0f s", width, filled,
-                 "########################################", fraction * 100.0, elapsed);
+    std::string left = "";
+    if (fraction > 0.01)
+      left = fmt::format(", about {:.0f} s left", elapsed * (1.0 / fraction - 1.0));
+    const std::string where = phase.empty() ? std::string() : fmt::format(" {}", phase);
+    std::fprintf(stderr, "\r\033[K[%-*.*s] %3.0f%%%s%s", width, filled,
+                 "##############################", fraction * 100.0, where.c_str(), left.c_str());
     std::fflush(stderr);
   }
 
@@ -68,25 +81,37 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-int RunCommand(const std::string& scenario_path, std::string output, bool dump) {
+/// Runs the scenario with a progress line and writes its result set into output.
+sim::RunResult RunWithProgress(const sim::Scenario& s, const std::string& output) {
+  ProgressLine progress(s.output.progress);
+  sim::RunOptions opt;
+  opt.record_timeseries = s.output.timeseries_rate > 0;
+  opt.progress = [&](double f) { progress(f); };
+  sim::RunResult r = sim::RunScenario(s, opt);
+  progress.Clear();
+  io::WriteResults(r, output);
+  return r;
+}
+
+int RunCommand(const std::string& scenario_path, std::string output, bool dump,
+               bool no_timeseries) {
   sim::Scenario s = LoadScenario(scenario_path);
+  if (no_timeseries) s.output.timeseries_rate = 0.0;
   if (dump) {
     std::cout << io::WriteScenario(s);
     return 0;
   }
   if (output.empty()) output = s.output.directory;
-  ProgressLine progress(s.output.progress);
-  sim::RunOptions opt;
-  opt.progress = [&](double f) { progress(f); };
-  const sim::RunResult r = sim::RunScenario(s, opt);
-  io::WriteResults(r, output);
+  const sim::RunResult r = RunWithProgress(s, output);
   std::cout << io::SummaryTable(r) << "results: " << output << "\n";
   return 0;
 }
 
 int CalibrateCommand(const std::string& scenario_path, const std::string& phase, double mass_g,
-                     bool projected, std::string write_path, std::string output) {
+                     bool projected, std::string write_path, std::string output,
+                     bool no_timeseries) {
   sim::Scenario s = LoadScenario(scenario_path);
+  if (no_timeseries) s.output.timeseries_rate = 0.0;
   const jobs::CalibrationResult c = jobs::CalibrateWearCoefficient(
       &s, phase, mass_g * 1e-3, 1e-6,
       projected ? jobs::CalibrationTarget::kProjection : jobs::CalibrationTarget::kPhase);
@@ -99,11 +124,7 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
             << " predicted per tire " << fmt::format("{:.4f}", c.predicted_mass * 1e3)
             << " g (measured " << mass_g << " g)\n";
   std::cout << "calibrated scenario: " << write_path << "\n";
-  ProgressLine progress(s.output.progress);
-  sim::RunOptions opt;
-  opt.progress = [&](double f) { progress(f); };
-  const sim::RunResult r = sim::RunScenario(s, opt);
-  io::WriteResults(r, output);
+  const sim::RunResult r = RunWithProgress(s, output);
   std::cout << io::SummaryTable(r) << "results: " << output << "\n";
   return 0;
 }
@@ -116,8 +137,10 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
   ProgressLine progress(true);
   const int n = static_cast<int>(spec.cases.size());
   const jobs::SweepResult r =
-      jobs::RunSweep(spec, base_dir, scenario_path, threads, output,
-                     [&](int done, int total) { progress(static_cast<double>(done) / total); });
+      jobs::RunSweep(spec, base_dir, scenario_path, threads, output, [&](int done, int total) {
+        progress(static_cast<double>(done) / total, fmt::format("case {} of {}", done, total));
+      });
+  progress.Clear();
   std::cout << spec.name << ": " << n << " case" << (n == 1 ? "" : "s") << " (" << spec.mode
             << "), " << threads << " thread" << (threads == 1 ? "" : "s") << "\n"
             << jobs::SweepTable(r) << "results: " << output << "/sweep.csv and " << output
@@ -131,60 +154,100 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
   return 0;
 }
 
+/// The usage lines printed with a usage error (CLI11's own message comes first).
+constexpr const char* kUsage =
+    "usage: tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]\n"
+    "       tirewear calibrate SCENARIO (--phase NAME --mass-g G | --projected-mass-g G)\n"
+    "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
+    "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
+    "       tirewear --version | --help | SUBCOMMAND --help\n";
+
+int UsageError(const std::string& what) {
+  std::cerr << "tirewear: usage error: " << what << "\n" << kUsage;
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tirewear: tire wear simulation (brush contact patch, thermal model, wear laws)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tirewear ") + std::string(tirewear::kVersion));
+  app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input or usage error.");
 
   std::string run_scenario, run_output;
-  bool dump = false;
+  bool dump = false, run_no_ts = false;
   CLI::App* run =
       app.add_subcommand("run", "run a scenario (default: the embedded R25B drum test)");
-  run->add_option("scenario", run_scenario, "scenario TOML file");
-  run->add_option("--output,-o", run_output, "result directory (default results/<name>)");
-  run->add_flag("--dump-scenario", dump, "print the fully resolved scenario and exit");
+  run->add_option("scenario", run_scenario,
+                  "scenario TOML file; a sweep file runs its base case (default: the embedded "
+                  "r25b_drum.toml)");
+  run->add_option("--output,-o", run_output,
+                  "result directory (default: [output] directory, else results/<scenario name>)");
+  run->add_flag("--no-timeseries", run_no_ts,
+                "write no timeseries.csv (same as [output] timeseries_rate_hz = 0)");
+  run->add_flag("--dump-scenario", dump,
+                "print the fully resolved scenario (SI values in the keys' file units, with "
+                "each key's description) and exit");
 
   std::string cal_scenario, cal_phase, cal_write, cal_output;
   double cal_mass = 0.0, cal_projected = 0.0;
+  bool cal_no_ts = false;
   CLI::App* cal = app.add_subcommand("calibrate", "fit the wear coefficient to a measured mass");
   cal->add_option("scenario", cal_scenario, "scenario TOML file")->required();
   CLI::Option* cal_phase_opt =
-      cal->add_option("--phase", cal_phase, "phase whose mass loss was measured");
+      cal->add_option("--phase", cal_phase, "phase whose mass loss was measured (phase name)");
   CLI::Option* cal_mass_opt =
-      cal->add_option("--mass-g", cal_mass, "measured mass loss of that phase, per tire [g]");
-  CLI::Option* cal_proj_opt = cal->add_option(
-      "--projected-mass-g", cal_projected,
-      "target mass loss per tire of the scenario's [projection] (e.g. 470 over 40,000 km) [g]");
+      cal->add_option("--mass-g", cal_mass, "measured mass loss of that phase, per tire [g], > 0")
+          ->check(CLI::PositiveNumber);
+  CLI::Option* cal_proj_opt =
+      cal->add_option("--projected-mass-g", cal_projected,
+                      "target mass loss per tire of the scenario's [projection] (e.g. 470 over "
+                      "40,000 km) [g], > 0")
+          ->check(CLI::PositiveNumber);
   cal_phase_opt->needs(cal_mass_opt);
   cal_mass_opt->needs(cal_phase_opt);
   cal_proj_opt->excludes(cal_phase_opt)->excludes(cal_mass_opt);
   cal->add_option("--write", cal_write,
-                  "calibrated scenario file (default <output>/<name>_calibrated.toml)");
-  cal->add_option("--output,-o", cal_output, "result directory (default results/<name>)");
+                  "calibrated scenario file (default: <output>/<scenario name>_calibrated.toml)");
+  cal->add_option("--output,-o", cal_output,
+                  "result directory (default: [output] directory, else results/<scenario name>)");
+  cal->add_flag("--no-timeseries", cal_no_ts, "write no timeseries.csv for the calibrated run");
 
   std::string sweep_scenario, sweep_output;
-  int sweep_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int sweep_threads = cores;
   CLI::App* sweep =
       app.add_subcommand("sweep", "run every case of the scenario's [sweep] table in parallel");
   sweep->add_option("scenario", sweep_scenario, "scenario TOML file with a [sweep] table")
       ->required();
-  sweep->add_option("--threads,-j", sweep_threads, "cases run at once (default: the cores)")
+  sweep
+      ->add_option("--threads,-j", sweep_threads,
+                   fmt::format("cases run at once, >= 1 (default: the cores, {})", cores))
       ->check(CLI::PositiveNumber);
-  sweep->add_option("--output,-o", sweep_output, "result directory (default results/<name>_sweep)");
+  sweep->add_option("--output,-o", sweep_output,
+                    "result directory (default: results/<scenario name>_sweep)");
 
-  CLI11_PARSE(app, argc, argv);
   try {
-    if (run->parsed()) return RunCommand(run_scenario, run_output, dump);
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return UsageError(e.what());
+  }
+  try {
+    if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts);
     if (cal->parsed()) {
       if (cal_proj_opt->count() == 0 && cal_mass_opt->count() == 0) {
-        std::cerr << "tirewear: error: calibrate needs --phase and --mass-g, or "
-                     "--projected-mass-g\n";
-        return 2;
+        return UsageError("calibrate needs --phase and --mass-g, or --projected-mass-g");
       }
       const bool projected = cal_proj_opt->count() > 0;
       return CalibrateCommand(cal_scenario, cal_phase, projected ? cal_projected : cal_mass,
-                              projected, cal_write, cal_output);
+                              projected, cal_write, cal_output, cal_no_ts);
     }
     if (sweep->parsed()) return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
   } catch (const io::InputError& e) {
