@@ -25,6 +25,14 @@ class Table1D {
   double operator()(double x) const;
   /// dy/dx of the interpolant at x (0 outside the range).
   double Derivative(double x) const;
+  /// How far x lies outside [x_front, x_back], where operator() holds an end value: x - x_back
+  /// above the range (> 0), x - x_front below it (< 0), 0 inside or at an end. Runs report
+  /// these as the warning table_held_at_end (docs/warnings.md).
+  double OutsideBy(double x) const {
+    if (x > x_.back()) return x - x_.back();
+    if (x < x_.front()) return x - x_.front();
+    return 0.0;
+  }
 
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "tirewear/common/units.h"
 #include "tirewear/io/output_file.h"
@@ -145,7 +147,78 @@ std::string SummaryJson(const RunResult& r) {
     root["all_tires"] = all;
   }
   if (r.multi_axle.enabled) root["lateral_wear"] = MultiAxleJson(r.multi_axle);
+  {
+    // Always present: reached = false when the tread lasted the run (sim/runner.h EndOfLife).
+    const sim::EndOfLife& e = r.end_of_life;
+    nlohmann::ordered_json eol;
+    eol["reached"] = e.reached;
+    if (e.reached) {
+      eol["tire"] = e.tire;
+      eol["phase"] = e.phase;
+      eol["distance_km"] = e.distance / 1e3;
+      if (std::isfinite(e.time)) eol["time_s"] = e.time;
+      eol["worn_depth_mm"] = e.worn_depth * 1e3;
+    }
+    root["end_of_life"] = eol;
+  }
+  root["warnings"] = WarningsJson(r.warnings);
   return root.dump(2) + "\n";
+}
+
+nlohmann::ordered_json WarningsJson(const common::WarningList& warnings) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const common::Warning& w : warnings.items()) {
+    nlohmann::ordered_json j;
+    j["code"] = w.code;
+    j["where"] = w.where;
+    j["message"] = w.message;
+    j["count"] = w.count;
+    if (std::isfinite(w.worst)) j["worst"] = w.worst;  // omitted where the code has none
+    list.push_back(j);
+  }
+  return list;
+}
+
+namespace {
+
+/// How the stdout line states a warning's count and magnitude, per code (docs/warnings.md).
+struct WarningWords {
+  std::string_view code;
+  std::string_view count;      // what is counted ("steps")
+  std::string_view magnitude;  // "force shortfall up to {} N"; empty = none
+};
+
+constexpr WarningWords kWarningWords[] = {
+    {"slip_saturated", "steps", "force shortfall up to {:.4g} N"},
+    {"table_held_at_end", "steps", "up to {:+.4g} K beyond the table's range"},
+    {"wheel_lift", "steps", ""},
+    {"tread_end_of_life", "", "worn {:.4g} mm deep"},
+    {"clamped", "steps", "worst {:.4g}"},
+};
+
+}  // namespace
+
+std::string WarningSummary(const RunResult& r) {
+  std::string out;
+  for (const common::Warning& w : r.warnings.items()) {
+    const WarningWords* words = nullptr;
+    for (const WarningWords& k : kWarningWords) {
+      if (k.code == w.code) words = &k;
+    }
+    out += fmt::format("warning: {}: {}: ", w.code, w.where);
+    if (words == nullptr || words->count.empty()) {
+      out += w.message;
+    } else {
+      out += fmt::format("{} {}", w.count, words->count);
+      if (!words->magnitude.empty() && std::isfinite(w.worst)) {
+        double worst = w.worst;
+        out += ", " + fmt::vformat(words->magnitude, fmt::make_format_args(worst));
+      }
+      if (w.code == "clamped") out += " (" + w.message + ")";
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 std::string TimeseriesCsv(const RunResult& r) {
@@ -244,6 +317,12 @@ std::string SummaryTable(const RunResult& r) {
                        r.projection.distance / 1e3, r.projection.target_distance / 1e3,
                        r.projection.mass_loss * 1e3, r.projection.max_depth * 1e3,
                        r.projection.limited_by_tread ? " (tread-depth limit)" : "");
+  }
+  if (r.end_of_life.reached) {
+    out += fmt::format("end of tread life: tire '{}' in {} after {:.3f} km\n", r.end_of_life.tire,
+                       r.end_of_life.phase == "projection" ? std::string("the projection")
+                                                           : "phase '" + r.end_of_life.phase + "'",
+                       r.end_of_life.distance / 1e3);
   }
   return out;
 }

@@ -14,6 +14,7 @@
 // projections; it knows no rig type. Each wheel gets one WheelCorner (sim/wheel_corner.h), in
 // the order of wheels().
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -41,16 +42,20 @@ struct WheelDecl {
 struct StepContext {
   const PhaseConfig* phase = nullptr;
   const PhaseInputs* inputs = nullptr;
-  int index = 0;                        ///< step index in the phase
+  std::int64_t index = 0;               ///< step index in the phase
+  std::int64_t steps = 1;               ///< steps in the phase (index < steps)
   double t0 = 0.0, t1 = 0.0, dt = 0.0;  ///< [s], phase-local
   double tm = 0.0;                      ///< (t0 + t1)/2 [s]
   double measured_temperature = 0.0;    ///< [K]; NaN without a temperature trace
 };
 
-/// What a step did, filled by the rig.
+/// What a step did, filled by the rig. The loop clears it before each step and turns the
+/// per-wheel flags into the warnings slip_saturated and wheel_lift (docs/warnings.md).
 struct StepOutcome {
-  double distance = 0.0;        ///< distance the rig or vehicle rolled [m]
-  std::vector<char> saturated;  ///< per wheel: the force demand exceeded the grip
+  double distance = 0.0;          ///< distance the rig or vehicle rolled [m]
+  std::vector<char> saturated;    ///< per wheel: the force demand exceeded the grip
+  std::vector<double> shortfall;  ///< per wheel, when saturated: |demand - F_x reached| [N]
+  std::vector<char> lifted;       ///< per wheel: load at or below kMinLoad (wheel in the air)
 };
 
 class Rig {

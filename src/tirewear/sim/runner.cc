@@ -9,9 +9,11 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "tirewear/common/errors.h"
 #include "tirewear/common/trace.h"
+#include "tirewear/common/units.h"
 #include "tirewear/sim/rigs/make_rig.h"
 #include "tirewear/sim/wheel_corner.h"
 
@@ -25,7 +27,7 @@ struct PhaseAccumulator {
   PhaseSummary sum;
   double temperature_time = 0.0;
   double mass0 = 0.0, volume0 = 0.0, energy0 = 0.0;
-  int steps0 = 0;
+  std::int64_t steps0 = 0;
 
   void Begin(const PhaseConfig& p, const WheelCorner& c) {
     sum = PhaseSummary{};
@@ -105,6 +107,34 @@ PhaseSummary Combine(const std::vector<const PhaseSummary*>& tires) {
   return c;
 }
 
+/// Step count of a phase of `duration` [s] at steps of at most dt_max [s]: computed in double,
+/// checked finite and within kMaxStepsPerPhase, then cast (issue 8 item 1: an int once
+/// overflowed and ran a 60 s phase as one step). At least one step.
+std::int64_t StepCount(const Scenario& s, const PhaseConfig& p, double duration, double dt_max,
+                       const char* key) {
+  const double n = std::ceil(duration / dt_max - 1e-9);
+  if (!(std::isfinite(n) && n <= kMaxStepsPerPhase)) {
+    throw common::InputError(
+        s.source, 0, key,
+        fmt::format("phase '{}' would need {} steps ({} s at steps of at most {} s), more than "
+                    "the bound of {} steps per phase",
+                    p.name, n, duration, dt_max, kMaxStepsPerPhase));
+  }
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
+}
+
+/// What one corner noticed during one phase, counted in plain integers in the step loop and
+/// turned into warnings once at the phase's end (docs/warnings.md).
+struct CornerTally {
+  std::int64_t saturated = 0;
+  double shortfall = 0.0;  // largest |demand - F_x| of a saturated step [N]
+  std::int64_t lifted = 0;
+  std::int64_t held = 0;          // steps with T_s or T_b outside the hardness table
+  double excursion = 0.0;         // furthest, signed (< 0 below the table) [K]
+  std::int64_t deflection = 0;    // steps with F_z / k_z > R0 / 2 (loaded radius held)
+  double deflection_worst = 0.0;  // largest F_z / k_z [m]
+};
+
 class Loop {
  public:
   Loop(const Scenario& s, Rig& rig, const RunOptions& o) : s_(s), rig_(rig), opt_(o) {
@@ -143,7 +173,22 @@ class Loop {
     for (const auto& in : inputs_) total_time_ += in.duration;
     ts_period_ = 1.0 / s.output.timeseries_rate;
     outcome_.saturated.assign(n, 0);
+    outcome_.shortfall.assign(n, 0.0);
+    outcome_.lifted.assign(n, 0);
+    tally_.assign(n, CornerTally{});
+    const double h0 = s.corner.structure.tread_depth;
+    const double h_min = s.corner.min_tread_depth;
+    if (!(h_min >= 0.0 && h_min < h0)) {
+      throw common::InputError(
+          s.source, 0, "wear.min_tread_depth_mm",
+          fmt::format("must be in [0, {} mm) (below the tread depth), got {} mm", h0 * 1e3,
+                      h_min * 1e3));
+    }
+    h_limit_ = h0 - h_min;
   }
+
+  /// The phase running now ("" between phases), for messages.
+  const std::string& current_phase() const { return phase_name_; }
 
   RunResult Run() {
     RunResult r;
@@ -173,12 +218,30 @@ class Loop {
     r.total = TotalOf(r.phases);
     rig_.Finish(corners_, &r);
     if (s_.projection.target_distance > 0 && opt_.stop_after_phase.empty()) {
-      if (s_.projection.phase.empty()) {
+      in_projection_ = true;
+      if (eol_.reached) {
+        ProjectionAtEndOfLife(&r);
+      } else if (s_.projection.phase.empty()) {
         FastForward(&r);
       } else {
         LinearProjection(&r);
       }
+      in_projection_ = false;
     }
+    phase_name_.clear();
+    r.end_of_life = eol_;
+    if (eol_.reached) {
+      std::string when = fmt::format("after {:.6g} km", eol_.distance / 1e3);
+      if (std::isfinite(eol_.time)) when += fmt::format(" and {:.6g} s", eol_.time);
+      warnings_.Add(
+          "tread_end_of_life", fmt::format("phase '{}', tire '{}'", eol_.phase, eol_.tire),
+          fmt::format("tread worn {:.6g} mm deep, down to the minimum tread depth of {:.6g} mm "
+                      "(of {:.6g} mm), {}; the run stopped there",
+                      eol_.worn_depth * 1e3, s_.corner.min_tread_depth * 1e3,
+                      s_.corner.structure.tread_depth * 1e3, when),
+          eol_.worn_depth * 1e3);
+    }
+    r.warnings = warnings_;
     for (std::size_t i = 0; i < n; ++i) {
       TireResult& t = r.tires[i];
       t.num_strips = st.num_strips;
@@ -199,6 +262,18 @@ class Loop {
     std::vector<PhaseAccumulator> acc(n);
     for (const auto& p : s_.phases) {
       for (std::size_t i = 0; i < n; ++i) acc[i].Begin(p, corners_[i]);
+      if (eol_.reached) {
+        // The tread is at its end: later phases do not roll; kept with zero duration and
+        // distance (sim/runner.h EndOfLife).
+        if (!p.rest) ++rolling_index;
+        for (std::size_t i = 0; i < n; ++i) {
+          acc[i].End(corners_[i], 0.0, 0.0, true);
+          (*phases)[i].push_back(acc[i].sum);
+        }
+        if (!stop.empty() && p.name == stop) return;
+        continue;
+      }
+      phase_name_ = p.name;
       const bool tracked = p.name == s_.projection.phase;
       if (tracked) {
         map_before_.clear();
@@ -210,9 +285,11 @@ class Loop {
         RestPhase(p);
       } else {
         const PhaseInputs& in = inputs_[rolling_index++];
-        duration = in.duration;
-        distance = RollingPhase(p, in, &acc, rec);
+        const auto [d, t] = RollingPhase(p, in, &acc, rec);
+        distance = d;
+        duration = t;
       }
+      run_distance_ += distance;
       for (std::size_t i = 0; i < n; ++i) {
         acc[i].End(corners_[i], duration, distance, p.rest);
         (*phases)[i].push_back(acc[i].sum);
@@ -231,12 +308,12 @@ class Loop {
 
   void RestPhase(const PhaseConfig& p) {
     const double dt_max = s_.simulation.rest_time_step;
-    const int n = std::max(1, static_cast<int>(std::ceil(p.duration / dt_max - 1e-9)));
-    const double dt = p.duration / n;
+    const std::int64_t n = StepCount(s_, p, p.duration, dt_max, "simulation.rest_time_step_s");
+    const double dt = p.duration / static_cast<double>(n);
     // With a measured temperature trace there is no thermal model to cool.
     if (!temperature_trace_) {
       for (auto& c : corners_) {
-        for (int i = 0; i < n; ++i) c.Rest(dt, kNaN);
+        for (std::int64_t i = 0; i < n; ++i) c.Rest(dt, kNaN);
       }
     }
     time_ += p.duration;
@@ -249,24 +326,28 @@ class Loop {
     return temperature_trace_->Sample(temperature_channel_, t);
   }
 
-  /// One rolling phase: the rig's three stages per step, whatever the rig.
-  double RollingPhase(const PhaseConfig& p, const PhaseInputs& in,
-                      std::vector<PhaseAccumulator>* acc, RunResult* rec) {
+  /// One rolling phase: the rig's three stages per step, whatever the rig. Returns the distance
+  /// [m] and the duration [s] rolled (shorter than the phase where the tread reached its end).
+  std::pair<double, double> RollingPhase(const PhaseConfig& p, const PhaseInputs& in,
+                                         std::vector<PhaseAccumulator>* acc, RunResult* rec) {
     const double dt_max = s_.simulation.time_step;
-    const int steps = std::max(1, static_cast<int>(std::ceil(in.duration / dt_max - 1e-9)));
-    const double dt = in.duration / steps;
+    const std::int64_t steps = StepCount(s_, p, in.duration, dt_max, "simulation.time_step_s");
+    const double dt = in.duration / static_cast<double>(steps);
     const std::size_t n = corners_.size();
     StepContext c;
     c.phase = &p;
     c.inputs = &in;
     c.dt = dt;
+    c.steps = steps;
     rig_.BeginPhase(c, corners_);
-    double distance = 0.0, next_record = 0.0;
+    for (auto& t : tally_) t = CornerTally{};
+    for (auto& corner : corners_) corner.ResetClampCounts();
+    double distance = 0.0, next_record = 0.0, rolled = in.duration;
     std::vector<double> row;
-    for (int k = 0; k < steps; ++k) {
+    for (std::int64_t k = 0; k < steps; ++k) {
       c.index = k;
-      c.t0 = k * dt;
-      c.t1 = (k + 1) * dt;
+      c.t0 = static_cast<double>(k) * dt;
+      c.t1 = static_cast<double>(k + 1) * dt;
       c.tm = 0.5 * (c.t0 + c.t1);
       c.measured_temperature = MeasuredTemperature(c.tm);
       if (std::isfinite(c.measured_temperature)) {
@@ -274,14 +355,47 @@ class Loop {
       }
       outcome_.distance = 0.0;
       std::fill(outcome_.saturated.begin(), outcome_.saturated.end(), 0);
+      std::fill(outcome_.lifted.begin(), outcome_.lifted.end(), 0);
       rig_.Kinematics(c, corners_);
       rig_.TireForces(c, corners_, &outcome_);
       rig_.Integrate(c, corners_, &outcome_);
+      bool worn_out = false;
       for (std::size_t i = 0; i < n; ++i) {
-        if (outcome_.saturated[i]) ++(*acc)[i].sum.saturated_steps;
-        (*acc)[i].Sample(corners_[i], dt);
+        const WheelCorner& corner = corners_[i];
+        CornerTally& t = tally_[i];
+        if (outcome_.saturated[i]) {
+          ++(*acc)[i].sum.saturated_steps;
+          ++t.saturated;
+          t.shortfall = std::max(t.shortfall, outcome_.shortfall[i]);
+        }
+        if (outcome_.lifted[i]) ++t.lifted;
+        // The hardness table is read at T_s (friction, hardness, wear) and, by the brush
+        // patch's block modulus, at T_b.
+        const common::Table1D& table = corner.rubber().hardness_table();
+        const double out_s = table.OutsideBy(corner.temperatures().surface);
+        const double out_b = table.OutsideBy(corner.temperatures().bulk);
+        if (out_s != 0.0 || out_b != 0.0) {
+          ++t.held;
+          const double e = std::abs(out_s) >= std::abs(out_b) ? out_s : out_b;
+          if (std::abs(e) > std::abs(t.excursion)) t.excursion = e;
+        }
+        const double deflection = corner.load() / corner.vertical_stiffness();
+        if (deflection > 0.5 * s_.corner.structure.unloaded_radius && !outcome_.lifted[i]) {
+          ++t.deflection;
+          t.deflection_worst = std::max(t.deflection_worst, deflection);
+        }
+        (*acc)[i].Sample(corner, dt);
+        if (corner.tread().MaxDepth() >= h_limit_ && !worn_out && !eol_.reached) {
+          worn_out = true;
+          eol_.reached = true;
+          eol_.tire = rig_.wheels()[i].name;
+          eol_.phase = in_projection_ ? "projection" : p.name;
+          eol_.worn_depth = corner.tread().MaxDepth();
+          eol_.time = in_projection_ ? kNaN : time_ + c.t1;
+        }
       }
       distance += outcome_.distance;
+      if (worn_out) eol_.distance = run_distance_ + distance;
       if (rec != nullptr && c.t0 + 1e-9 >= next_record) {
         row.clear();
         row.push_back(time_ + c.t0);
@@ -291,10 +405,63 @@ class Loop {
         next_record += ts_period_;
       }
       if ((k & 1023) == 0) Progress(done_time_ + c.t1);
+      if (worn_out) {
+        rolled = c.t1;
+        break;
+      }
     }
-    time_ += in.duration;
+    FlushWarnings(p.name);
+    time_ += rolled;
     done_time_ += in.duration;
-    return distance;
+    return {distance, rolled};
+  }
+
+  /// The phase's per-corner tallies as warnings, once per phase (docs/warnings.md).
+  void FlushWarnings(const std::string& phase) {
+    const char* cycle = in_projection_ ? " (projection cycle)" : "";
+    const auto& st = s_.corner.structure;
+    for (std::size_t i = 0; i < corners_.size(); ++i) {
+      const CornerTally& t = tally_[i];
+      const WheelCorner& corner = corners_[i];
+      const std::string where =
+          fmt::format("phase '{}'{}, tire '{}'", phase, cycle, rig_.wheels()[i].name);
+      if (t.saturated > 0) {
+        warnings_.Add("slip_saturated", where,
+                      "the slip solve could not reach the demanded longitudinal force within "
+                      "slip ratio [-0.9, 1]; the step ran at the bound",
+                      t.shortfall, t.saturated);
+      }
+      if (t.lifted > 0) {
+        warnings_.Add("wheel_lift", where,
+                      fmt::format("wheel load at or below {} N: the wheel was off the ground "
+                                  "(no contact, no wear)",
+                                  kMinLoad),
+                      kNaN, t.lifted);
+      }
+      if (t.held > 0) {
+        const common::Table1D& table = corner.rubber().hardness_table();
+        warnings_.Add(
+            "table_held_at_end", where + ", table 'hardness'",
+            fmt::format("tread temperature outside the hardness table's range [{:.6g}, {:.6g}] C; "
+                        "the hardness was held at the end value",
+                        common::KelvinToCelsius(table.x().front()),
+                        common::KelvinToCelsius(table.x().back())),
+            t.excursion, t.held);
+      }
+      if (t.deflection > 0) {
+        warnings_.Add("clamped", where + ", loaded_radius",
+                      fmt::format("tire deflection F_z / k_z beyond half the unloaded radius "
+                                  "({:.6g} mm); the loaded radius was held at R0 / 2",
+                                  0.5 * st.unloaded_radius * 1e3),
+                      t.deflection_worst * 1e3, t.deflection);
+      }
+      if (corner.rrc_clamped() > 0) {
+        warnings_.Add("clamped", where + ", rolling_resistance_coefficient",
+                      "the rolling-resistance polynomial rrc_0 + rrc_1 V + rrc_2 V^2 was negative "
+                      "and was clamped at 0",
+                      corner.rrc_clamp_worst(), corner.rrc_clamped());
+      }
+    }
   }
 
   void Progress(double done = -1) const {
@@ -336,13 +503,43 @@ class Loop {
         pr.max_depth =
             std::max(pr.max_depth, pr.strip_mass[j] / (st.tread_density * sector_area * ns));
       }
-      pr.limited_by_tread = pr.max_depth > st.tread_depth - s_.corner.min_tread_depth;
+      pr.limited_by_tread = pr.max_depth > h_limit_;
+      r->tires[i].projection = pr;
+    }
+    // The wear scales linearly with distance: the first tire to reach the limit ends the
+    // projection at target x h_limit / max_depth, and every tire is cut to that distance.
+    double scale = 1.0;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < corners_.size(); ++i) {
+      const ProjectionResult& pr = r->tires[i].projection;
+      if (pr.limited_by_tread && h_limit_ / pr.max_depth < scale) {
+        scale = h_limit_ / pr.max_depth;
+        worst = i;
+      }
+    }
+    for (std::size_t i = 0; i < corners_.size(); ++i) {
+      ProjectionResult& pr = r->tires[i].projection;
+      if (scale < 1.0) {
+        pr.distance *= scale;
+        pr.mass_loss *= scale;
+        pr.max_depth *= scale;
+        for (double& m : pr.strip_mass) m *= scale;
+        pr.limited_by_tread = true;
+      }
       sum.mass_loss += pr.mass_loss;
       sum.max_depth = std::max(sum.max_depth, pr.max_depth);
       sum.limited_by_tread = sum.limited_by_tread || pr.limited_by_tread;
-      r->tires[i].projection = pr;
     }
+    sum.distance *= scale;
     r->projection = sum;
+    if (scale < 1.0) {
+      eol_.reached = true;
+      eol_.tire = rig_.wheels()[worst].name;
+      eol_.phase = "projection";
+      eol_.distance = sum.distance;
+      eol_.time = kNaN;
+      eol_.worn_depth = r->tires[worst].projection.max_depth;
+    }
   }
 
   /// Fast-forward: repeat the whole phase list as a representative cycle, scaling its wear
@@ -409,14 +606,32 @@ class Loop {
       if (factor > 0) apply(factor);
       for (std::size_t i = 0; i < n; ++i) before[i] = corners_[i].tread().DepthMap();
       std::vector<std::vector<PhaseSummary>> scratch(n);
+      run_distance_ = distance;
       RunPhases(&scratch, nullptr, "");
       cycle_distance = 0.0;
       for (const auto& p : scratch[0]) cycle_distance += p.distance;
       distance += cycle_distance;
+      if (eol_.reached) {  // worn out within the re-simulated cycle: stop there
+        pr.limited_by_tread = true;
+        break;
+      }
       for (std::size_t i = 0; i < n; ++i) after[i] = corners_[i].tread().DepthMap();
     }
     if (max_depth() >= h_limit) pr.limited_by_tread = true;
     pr.distance = distance;
+    if (pr.limited_by_tread && !eol_.reached) {
+      // A scaled update reached the limit: the end of life is at the projection's distance.
+      std::size_t worst = 0;
+      for (std::size_t i = 1; i < n; ++i) {
+        if (corners_[i].tread().MaxDepth() > corners_[worst].tread().MaxDepth()) worst = i;
+      }
+      eol_.reached = true;
+      eol_.tire = rig_.wheels()[worst].name;
+      eol_.phase = "projection";
+      eol_.distance = distance;
+      eol_.time = kNaN;
+      eol_.worn_depth = corners_[worst].tread().MaxDepth();
+    }
     pr.mass_loss = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       ProjectionResult& tp = r->tires[i].projection;
@@ -432,6 +647,34 @@ class Loop {
     pr.max_depth = max_depth();
   }
 
+  /// End of life reached in the phases: the projection stops where the run stopped.
+  void ProjectionAtEndOfLife(RunResult* r) {
+    ProjectionResult& pr = r->projection;
+    pr = ProjectionResult{};
+    pr.enabled = true;
+    pr.linear = !s_.projection.phase.empty();
+    pr.target_distance = s_.projection.target_distance;
+    pr.distance = eol_.distance;
+    pr.limited_by_tread = true;
+    for (std::size_t i = 0; i < corners_.size(); ++i) {
+      ProjectionResult& tp = r->tires[i].projection;
+      tp = pr;
+      tp.mass_loss = corners_[i].tread().mass_lost();
+      tp.max_depth = corners_[i].tread().MaxDepth();
+      if (pr.linear) {
+        const auto& st = s_.corner.structure;
+        const std::vector<double> mean = corners_[i].tread().StripMeanDepth();
+        tp.strip_mass.resize(mean.size());
+        for (std::size_t j = 0; j < mean.size(); ++j) {
+          tp.strip_mass[j] = mean[j] * st.StripWidth() * st.unloaded_radius * 2.0 *
+                             3.14159265358979323846 * st.tread_density;
+        }
+      }
+      pr.mass_loss += tp.mass_loss;
+      pr.max_depth = std::max(pr.max_depth, tp.max_depth);
+    }
+  }
+
   const Scenario& s_;
   Rig& rig_;
   const RunOptions& opt_;
@@ -444,6 +687,13 @@ class Loop {
   double time_ = 0.0;
   double ts_period_ = 1.0;
   StepOutcome outcome_;
+  std::vector<CornerTally> tally_;  // per corner, this phase
+  common::WarningList warnings_;
+  EndOfLife eol_;
+  double h_limit_ = 0.0;        // tread depth - minimum tread depth [m]
+  double run_distance_ = 0.0;   // distance of the phases rolled so far (and projection) [m]
+  bool in_projection_ = false;  // re-simulating cycles of the fast-forward
+  std::string phase_name_;
   // Linear projection bookkeeping.
   std::vector<std::vector<double>> map_before_, map_after_;
   double tracked_distance_ = 0.0;
@@ -453,7 +703,17 @@ class Loop {
 
 RunResult Simulate(const Scenario& scenario, Rig& rig, const RunOptions& options) {
   Loop loop(scenario, rig, options);
-  return loop.Run();
+  try {
+    return loop.Run();
+  } catch (const common::InputError&) {
+    throw;  // names its file and key already
+  } catch (const std::invalid_argument& e) {
+    // A model refused a value met during the run: name the scenario and the phase that led
+    // to it (issue 8 item 5).
+    const std::string& phase = loop.current_phase();
+    throw common::InputError(scenario.source, 0, phase.empty() ? "" : "phase '" + phase + "'",
+                             std::string("during the run: ") + e.what());
+  }
 }
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {

@@ -17,8 +17,16 @@
 // projection (projection.phase): that phase's wear scaled to the target distance.
 // Before the first step the loop checks that every corner's tire model gives the outputs the
 // rig needs, and refuses the scenario with a message naming tire.model otherwise.
+// Step counts are computed in double and checked against kMaxStepsPerPhase before the cast to
+// std::int64_t. End of tread life: the run stops at the step where a tire's deepest point reaches
+// the tread depth less min_tread_depth (EndOfLife below). Warnings (docs/warnings.md) are counted
+// per corner in the step loop and added to RunResult::warnings once per phase. A model's
+// std::invalid_argument during the run becomes a common::InputError naming the scenario source
+// and the phase.
 
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,8 +47,8 @@ struct PhaseSummary {
   double mean_tread_temperature = 0.0;  ///< time mean of T_s [K]
   double max_tread_temperature = 0.0;   ///< [K]
   double min_hardness = 0.0;            ///< [Shore A]
-  int wear_steps = 0;                   ///< wear steps committed during the phase
-  int saturated_steps = 0;              ///< steps whose force demand exceeded the grip
+  std::int64_t wear_steps = 0;          ///< wear steps committed during the phase
+  std::int64_t saturated_steps = 0;     ///< steps whose force demand exceeded the grip
 };
 
 struct ProjectionResult {
@@ -54,6 +62,27 @@ struct ProjectionResult {
   bool limited_by_tread = false;   ///< stopped at the minimum tread depth
   std::vector<double> strip_mass;  ///< linear projection: mass lost per strip (N_y) [kg]
 };
+
+/// The end of tread life: the first tire whose deepest worn point reached the tread depth less
+/// wear.min_tread_depth (issue 8 item 3). The run stops there: the phase ends at that step, no
+/// later phase rolls (those are kept in the results with zero duration and distance, so that
+/// every phase name still has its figures), and no projection goes beyond it.
+struct EndOfLife {
+  bool reached = false;
+  std::string tire;       ///< the wheel's name
+  std::string phase;      ///< the phase it happened in, or "projection"
+  double distance = 0.0;  ///< distance rolled until then, the projection's included [m]
+  /// Simulated time until then [s] (rests included); NaN when reached in a projection, whose
+  /// scaled cycles have no time of their own.
+  double time = std::numeric_limits<double>::quiet_NaN();
+  double worn_depth = 0.0;  ///< the deepest worn point [m]
+};
+
+/// A phase needing more steps than this is refused (std::int64_t arithmetic is exact far
+/// beyond it, and a run of 1e10 steps would take days): the step count is computed in double,
+/// checked finite and within this bound, then cast. The scenario reader refuses such inputs
+/// first; this guards a scenario built in code.
+inline constexpr double kMaxStepsPerPhase = 1e10;
 
 /// Everything about one tire of the rig or vehicle.
 struct TireResult {
@@ -112,7 +141,10 @@ struct RunResult {
   std::vector<double> timeseries;             ///< rows x columns, row-major
   ProjectionResult projection;                ///< summed over the tires
   MultiAxleResult multi_axle;                 ///< rig.type = "multi_axle" only
-  common::WarningList warnings;               ///< what the run noticed (common/warnings.h)
+  EndOfLife end_of_life;                      ///< where the tread reached its minimum depth
+  /// What the run noticed (common/warnings.h; the codes are documented in docs/warnings.md),
+  /// per (code, where), in order of first occurrence.
+  common::WarningList warnings;
 };
 
 struct RunOptions {

@@ -107,7 +107,9 @@ WheelCorner::WheelCorner(const WheelCorner& o)
       load_(o.load_),
       theta_(o.theta_),
       friction_energy_(o.friction_energy_),
-      whole_patch_(o.whole_patch_) {}
+      whole_patch_(o.whole_patch_),
+      rrc_clamped_(o.rrc_clamped_),
+      rrc_clamp_worst_(o.rrc_clamp_worst_) {}
 
 double WheelCorner::pressure() const {
   if (!config_.gas_law) return config_.inflation_pressure;
@@ -180,6 +182,14 @@ CornerStep WheelCorner::Advance(double dt, double speed, double wheel_speed,
   const double patch_power =
       std::abs(f.fx * f.slip_velocity_x) + std::abs(f.fy * f.slip_velocity_y);
   step.friction_power = element_wear_ && patch != nullptr ? patch->friction_power : patch_power;
+  {
+    const double v = std::abs(speed);
+    const double rrc = config_.rrc_0 + config_.rrc_1 * v + config_.rrc_2 * v * v;
+    if (rrc < 0.0) {  // the polynomial fit left its range: no rolling resistance, reported
+      ++rrc_clamped_;
+      rrc_clamp_worst_ = std::min(rrc_clamp_worst_, rrc);
+    }
+  }
   step.rolling_resistance = RollingResistanceCoefficient(speed) * load;
   step.hysteresis_power = step.rolling_resistance * std::abs(speed);
 

@@ -27,6 +27,7 @@
 //   - the footprint's unloaded radius is R0 minus the committed mean worn depth.
 // Units: SI, temperatures in K.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -104,6 +105,7 @@ class WheelCorner {
     return speed * (1.0 + slip_ratio) / model_->effective_radius();
   }
   double hardness() const { return rubber_.Hardness(thermal_state_.surface); }
+  const tire::Rubber& rubber() const { return rubber_; }
   double wheel_angle() const { return theta_; }
   double friction_energy() const { return friction_energy_; }  ///< cumulative [J]
   const wear::WholePatchTally& whole_patch() const { return whole_patch_; }
@@ -112,6 +114,19 @@ class WheelCorner {
   void EnableWholePatchTally() { tally_whole_patch_ = true; }
   double RollingResistanceCoefficient(double speed) const;
   const CornerConfig& config() const { return config_; }
+  /// The load of the last Prepare [N] and the vertical stiffness k_z at the cold pressure
+  /// [N/m]: the loaded radius R0 - F_z/k_z is held at R0/2 beyond a deflection of R0/2 (the
+  /// loop reports that as the warning clamped, docs/warnings.md).
+  double load() const { return load_; }
+  double vertical_stiffness() const { return vertical_stiffness_; }
+  /// Advance steps whose rolling-resistance polynomial rrc_0 + rrc_1 V + rrc_2 V^2 came out
+  /// negative and was clamped at 0, and the most negative value [-]; reset by the loop.
+  std::int64_t rrc_clamped() const { return rrc_clamped_; }
+  double rrc_clamp_worst() const { return rrc_clamp_worst_; }
+  void ResetClampCounts() {
+    rrc_clamped_ = 0;
+    rrc_clamp_worst_ = 0.0;
+  }
 
  private:
   CornerConfig config_;
@@ -132,6 +147,8 @@ class WheelCorner {
   double theta_ = 0.0;            // wheel angle [rad]
   double friction_energy_ = 0.0;  // [J]
   wear::WholePatchTally whole_patch_;
+  std::int64_t rrc_clamped_ = 0;  // steps with a negative RRC polynomial (clamped at 0)
+  double rrc_clamp_worst_ = 0.0;  // most negative RRC polynomial value [-]
 };
 
 }  // namespace tirewear::sim

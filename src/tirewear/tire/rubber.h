@@ -33,6 +33,8 @@ class Rubber {
   double Hardness(double temperature) const;       ///< H [Shore A] at T [K]
   double YoungsModulus(double temperature) const;  ///< E [Pa] at T [K]
   double ShearModulus(double temperature) const;   ///< G = E/3 [Pa] at T [K]
+  /// The hardness table H(T) (its range tells where the end values are held).
+  const common::Table1D& hardness_table() const { return hardness_; }
 
  private:
   common::Table1D hardness_;

@@ -68,6 +68,7 @@ TreadState::TreadState(const TreadStateParams& params) : params_(params) {
   committed_.assign(cells, 0.0);
   committed_at_step_.assign(cells, 0.0);
   strip_max_change_.assign(params_.num_strips, 0.0);
+  strip_sector_max_.assign(params_.num_strips, 0.0);
 }
 
 // The arc [min - a, max + a] of length L carries the volume with uniform line density V / L,
@@ -98,6 +99,7 @@ void TreadState::DepositLayer(double volume) {
   for (int strip = 0; strip < params_.num_strips; ++strip) {
     uniform_depth_[strip] += layer;
     strip_max_change_[strip] += layer;
+    AfterDeposit(strip);
   }
   max_change_since_commit_ =
       std::max(max_change_since_commit_,
@@ -130,6 +132,7 @@ void TreadState::DepositStrips(int first, int last, double volume, double theta_
       const int k = std::min(static_cast<int>(std::floor(start)), n - 1);
       depth[k] += volume / sector_area;
       strip_max = std::max(strip_max, depth[k] + uniform_depth_[strip] - reference[k]);
+      strip_sector_max_[strip] = std::max(strip_sector_max_[strip], depth[k]);
     } else {
       const double full_depth = volume / (length * sector_area);  // d at f = 1
       const double revolutions = std::floor(length / n);
@@ -141,13 +144,45 @@ void TreadState::DepositStrips(int first, int last, double volume, double theta_
         strip_max += layer;
       }
       const double uniform = uniform_depth_[strip];
+      double sector_max = strip_sector_max_[strip];
       ForEachSectorOverlap(start, rest, n, [&](int k, double overlap) {
         depth[k] += overlap * full_depth;
         strip_max = std::max(strip_max, depth[k] + uniform - reference[k]);
+        sector_max = std::max(sector_max, depth[k]);
       });
+      strip_sector_max_[strip] = sector_max;
     }
     max_change_since_commit_ = std::max(max_change_since_commit_, strip_max);
+    AfterDeposit(strip);
   }
+}
+
+// The slow path, taken only once a strip has worn through somewhere: the cells are cut at the
+// tread depth h0 and the cut volume (depth excess x sector area) is not counted as removed.
+// Folding the uniform layer into the sectors keeps every cell's total depth, so the committed
+// references and the step trigger stay valid.
+void TreadState::LimitToTread(int strip) {
+  const int n = params_.num_sectors;
+  const double sector_area = params_.strip_width * params_.radius * (kTwoPi / n);
+  const double h0 = params_.tread_depth;
+  double* depth = sector_depth_.data() + static_cast<std::size_t>(strip) * n;
+  const double uniform = uniform_depth_[strip];
+  uniform_depth_[strip] = 0.0;
+  double excess = 0.0;
+  double sector_max = 0.0;
+  for (int k = 0; k < n; ++k) {
+    depth[k] += uniform;
+    if (depth[k] > h0) {
+      excess += depth[k] - h0;
+      depth[k] = h0;
+    }
+    sector_max = std::max(sector_max, depth[k]);
+  }
+  strip_sector_max_[strip] = sector_max;
+  const double cut = excess * sector_area;
+  volume_ -= cut;
+  volume_beyond_tread_ += cut;
+  max_depth_ = std::max(max_depth_, sector_max);
 }
 
 void TreadState::AddDistance(double distance) {
@@ -161,7 +196,7 @@ bool TreadState::StepDue() const {
   return params_.step_distance > 0.0 && distance_ - distance_at_commit_ >= params_.step_distance;
 }
 
-int TreadState::CommitStep() {
+std::int64_t TreadState::CommitStep() {
   const int n = params_.num_sectors;
   double sum = 0.0;
   for (int j = 0; j < params_.num_strips; ++j) {
@@ -233,18 +268,6 @@ std::vector<double> TreadState::StripMeanDepth() const {
     mean[j] = sum / n + uniform_depth_[j];
   }
   return mean;
-}
-
-double TreadState::MaxDepth() const {
-  double max_depth = 0.0;
-  const int n = params_.num_sectors;
-  for (int j = 0; j < params_.num_strips; ++j) {
-    const std::size_t row = static_cast<std::size_t>(j) * n;
-    double strip_max = sector_depth_[row];
-    for (int k = 1; k < n; ++k) strip_max = std::max(strip_max, sector_depth_[row + k]);
-    max_depth = std::max(max_depth, strip_max + uniform_depth_[j]);
-  }
-  return max_depth;
 }
 
 }  // namespace tirewear::wear

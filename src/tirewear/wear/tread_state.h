@@ -15,9 +15,16 @@
 // it is due when the largest depth change since the last commit reaches step_depth, or when
 // the distance since the last commit reaches step_distance (if > 0).
 //
+// The tread is finite: no cell's worn depth ever exceeds the tread depth h0. A deposit that
+// would wear through is cut at h0 and only the volume actually removed is counted (mass lost
+// <= rho x tread volume, issue 8 item 3); removed_beyond_tread() keeps what was cut off, and
+// MaxDepth() is tracked as deposits arrive (O(1)), so a run can stop at its minimum tread depth
+// after every step.
+//
 // Validated against: hand-computed deposits and conservation of volume
 // (wear/test/tread_state_test.cc).
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -53,7 +60,7 @@ class TreadState {
 
   bool StepDue() const;
   /// Commits the accumulated map to the geometry; returns the number of steps so far.
-  int CommitStep();
+  std::int64_t CommitStep();
 
   /// Committed worn depth per strip averaged over the sectors within +-half_arc of theta
   /// (the material now in the patch) [m], written to out (N_y).
@@ -64,16 +71,31 @@ class TreadState {
   std::vector<double> DepthMap() const;
   /// Accumulated depth per strip averaged over sectors (N_y) [m].
   std::vector<double> StripMeanDepth() const;
-  double MaxDepth() const;                                        ///< largest accumulated depth [m]
+  double MaxDepth() const { return max_depth_; }  ///< largest accumulated depth [m], <= h0
+  /// Volume that deposits would have removed below the tread base and that was not removed
+  /// (the tread was already gone there) [m^3].
+  double volume_beyond_tread() const { return volume_beyond_tread_; }
   double volume_lost() const { return volume_; }                  ///< [m^3]
   double mass_lost() const { return volume_ * params_.density; }  ///< [kg]
-  int steps() const { return steps_; }
+  std::int64_t steps() const { return steps_; }
   double distance() const { return distance_; }  ///< [m]
   const TreadStateParams& params() const { return params_; }
 
  private:
   void DepositStrips(int first, int last, double volume, double theta_begin, double theta_end,
                      double half_arc);
+  /// After a deposit on strip j: cuts every cell deeper than h0 back to h0 (the strip's uniform
+  /// layer folded into its sectors first), taking the cut volume off volume_.
+  void LimitToTread(int strip);
+  /// Updates max_depth_ from strip j and cuts it at the tread depth where needed.
+  void AfterDeposit(int strip) {
+    const double top = strip_sector_max_[strip] + uniform_depth_[strip];
+    if (top > params_.tread_depth) {
+      LimitToTread(strip);
+    } else if (top > max_depth_) {
+      max_depth_ = top;
+    }
+  }
 
   TreadStateParams params_;
   std::vector<double> sector_depth_;       // accumulated, excluding uniform layer (N_y x N_s) [m]
@@ -82,11 +104,14 @@ class TreadState {
   std::vector<double> committed_at_step_;  // accumulated total at last commit (N_y x N_s)
   std::vector<double> strip_max_change_;   // largest depth change since commit per strip (N_y) [m]
   double max_change_since_commit_ = 0.0;   // upper bound of depth change since commit [m]
+  std::vector<double> strip_sector_max_;   // largest sector_depth_ per strip (N_y) [m]
   double committed_mean_ = 0.0;            // mean of committed_ [m]
+  double max_depth_ = 0.0;                 // largest accumulated total depth [m]
+  double volume_beyond_tread_ = 0.0;       // cut off at the tread base [m^3]
   double volume_ = 0.0;
   double distance_ = 0.0;
   double distance_at_commit_ = 0.0;
-  int steps_ = 0;
+  std::int64_t steps_ = 0;
 };
 
 }  // namespace tirewear::wear

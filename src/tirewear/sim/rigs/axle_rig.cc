@@ -74,7 +74,17 @@ AxleRig::AxleRig(const AxleConfig& axle, road::RoadProfile road, double tire_sti
 
 void AxleRig::BeginPhase(const StepContext& c, std::span<WheelCorner>) {
   // Multi-rate: the patch is solved every patch_every steps and held in between.
-  patch_every_ = std::max(1, static_cast<int>(std::lround(simulation_.patch_time_step / c.dt)));
+  // In double first: a patch step far above the step (or a tiny dt) must not overflow the
+  // integer; beyond the phase's step count the patch is solved once, at the first step.
+  const double every = std::round(simulation_.patch_time_step / c.dt);
+  const double most = static_cast<double>(c.steps);
+  if (!(every > 1.0)) {
+    patch_every_ = 1;  // also NaN
+  } else if (every >= most) {
+    patch_every_ = std::max<std::int64_t>(1, c.steps);
+  } else {
+    patch_every_ = static_cast<std::int64_t>(every);
+  }
   for (int w = 0; w < 2; ++w) {
     heights_[w] = road_.MeanHeight(w, x_, half_length_[w]);
     if (!road_started_) last_height_[w] = heights_[w];
@@ -104,7 +114,8 @@ void AxleRig::Kinematics(const StepContext& c, std::span<WheelCorner>) {
     camber_[w] = axle_.Camber(ax_.travel[w], last_fx_[w], last_fy_out_[w]);
     alpha_[w] = kSide[w] * toe_[w];
     gamma_[w] = kSide[w] * camber_[w];
-    standing_[w] = v_ < kMinRollingSpeed || fz_[w] < kMinLoad;
+    lifted_[w] = fz_[w] <= kMinLoad;
+    standing_[w] = v_ < kMinRollingSpeed || lifted_[w];
   }
 }
 
@@ -118,7 +129,10 @@ void AxleRig::TireForces(const StepContext& c, std::span<WheelCorner> corners,
       bool saturated = false;
       SolveSlip(corner, v_ * std::cos(toe_[w]), alpha_[w], demand_,
                 simulation_.slip_force_tolerance, &slip_[w], &saturated);
-      if (saturated) outcome->saturated[w] = 1;
+      if (saturated) {
+        outcome->saturated[w] = 1;
+        outcome->shortfall[w] = std::abs(demand_ - corner.forces().fx);
+      }
       patch_valid_[w] = true;
     }
   }
@@ -128,6 +142,7 @@ void AxleRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
                         StepOutcome* outcome) {
   for (int w = 0; w < 2; ++w) {
     WheelCorner& corner = corners[w];
+    if (lifted_[w]) outcome->lifted[w] = 1;
     if (standing_[w]) {
       corner.Rest(c.dt, c.measured_temperature);
       slip_[w].kappa = 0.0;

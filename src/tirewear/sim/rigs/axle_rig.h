@@ -13,6 +13,7 @@
 // outward) tilts the left wheel's top to +y and the right wheel's to -y. Needs F_x and F_y.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include "tirewear/road/road_profile.h"
@@ -51,7 +52,7 @@ class AxleRig final : public Rig {
   road::RoadProfile road_;
   vehicle::DrumRigParams longitudinal_;  // F_x demand of the axle's share of the vehicle
   SimulationConfig simulation_;
-  int patch_every_ = 1;
+  std::int64_t patch_every_ = 1;
   // State carried across steps and phases.
   double x_ = 0.0;  // distance along the road [m]
   bool road_started_ = false;
@@ -67,6 +68,7 @@ class AxleRig final : public Rig {
   std::array<double, 2> heights_{}, rates_{};
   std::array<double, 2> fz_{}, fx_{}, fy_{}, alpha_{}, gamma_{}, toe_{}, camber_{}, fric_{};
   std::array<bool, 2> standing_{};
+  std::array<bool, 2> lifted_{};  // load at or below kMinLoad
 };
 
 }  // namespace tirewear::sim

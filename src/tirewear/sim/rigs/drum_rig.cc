@@ -1,5 +1,7 @@
 #include "tirewear/sim/rigs/drum_rig.h"
 
+#include <cmath>
+
 namespace tirewear::sim {
 
 DrumRig::DrumRig(const vehicle::DrumRigParams& params, double slip_force_tolerance)
@@ -18,7 +20,11 @@ void DrumRig::TireForces(const StepContext& c, std::span<WheelCorner> corners,
   const double demand = vehicle::DrumForceDemand(params_, v_, accel);
   bool saturated = false;
   kappa_ = SolveSlip(corner, v_, alpha_, demand, tolerance_, &slip_, &saturated);
-  if (saturated) outcome->saturated[0] = 1;
+  if (saturated) {
+    // The solve stopped at a slip bound, where the tire gives its largest |F_x|.
+    outcome->saturated[0] = 1;
+    outcome->shortfall[0] = std::abs(demand - corner.forces().fx);
+  }
 }
 
 }  // namespace tirewear::sim

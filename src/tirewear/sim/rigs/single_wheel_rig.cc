@@ -35,17 +35,21 @@ void SingleWheelRig::Kinematics(const StepContext& c, std::span<WheelCorner>) {
   camber_ = in.Camber(c.tm);
   alpha_in_ = in.SlipAngle(c.tm);
   alpha_ = alpha_in_;
-  if (!(v_ >= 0) || !(load_ > 0)) {
+  if (!(v_ >= 0) || !(load_ >= 0)) {
     throw common::InputError(in.source, 0, "phase '" + c.phase->name + "'",
-                             fmt::format("speed must be >= 0 and load > 0 at t = {} s", c.tm));
+                             fmt::format("speed and load must be >= 0 at t = {} s", c.tm));
   }
-  rolling_ = v_ >= kMinRollingSpeed;
+  // A load at or below kMinLoad lifts the wheel off the drum or track: no contact, it cools
+  // like a standing wheel, and the loop reports wheel_lift.
+  lifted_ = load_ <= kMinLoad;
+  rolling_ = v_ >= kMinRollingSpeed && !lifted_;
   fx_ = fy_ = kappa_out_ = fric_ = wear_rate_ = sliding_ = 0.0;
 }
 
 void SingleWheelRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
                                StepOutcome* outcome) {
   WheelCorner& corner = corners[0];
+  if (lifted_) outcome->lifted[0] = 1;
   if (!rolling_) {
     corner.Rest(c.dt, c.measured_temperature);
     kappa_ = 0.0;

@@ -26,6 +26,7 @@ class SingleWheelRig : public Rig {
   double alpha_ = 0.0;  // slip angle the tire sees [rad]
   double kappa_ = 0.0;  // slip ratio [-]
   bool rolling_ = false;
+  bool lifted_ = false;  // load at or below kMinLoad
   double fx_ = 0.0, fy_ = 0.0, kappa_out_ = 0.0, fric_ = 0.0, wear_rate_ = 0.0, sliding_ = 0.0;
 };
 

@@ -138,6 +138,7 @@ void VehicleRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
       }
       WheelCorner& corner = corners[w];
       if (fz <= kMinLoad) {
+        outcome->lifted[w] = 1;
         corner.Rest(c.dt, c.measured_temperature);
         continue;
       }
