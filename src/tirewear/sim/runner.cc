@@ -129,8 +129,10 @@ struct CornerTally {
   std::int64_t saturated = 0;
   double shortfall = 0.0;  // largest |demand - F_x| of a saturated step [N]
   std::int64_t lifted = 0;
-  std::int64_t held = 0;          // steps with T_s or T_b outside the hardness table
+  std::int64_t held = 0;          // steps with T_s outside the hardness table
   double excursion = 0.0;         // furthest, signed (< 0 below the table) [K]
+  std::int64_t held_bulk = 0;     // the same at T_b (the brush patch's block modulus)
+  double excursion_bulk = 0.0;    // [K]
   std::int64_t deflection = 0;    // steps with F_z / k_z > R0 / 2 (loaded radius held)
   double deflection_worst = 0.0;  // largest F_z / k_z [m]
 };
@@ -185,6 +187,7 @@ class Loop {
                       h_min * 1e3));
     }
     h_limit_ = h0 - h_min;
+    brush_ = s.corner.tire_model == TireModelKind::kBrush;
   }
 
   /// The phase running now ("" between phases), for messages.
@@ -369,15 +372,20 @@ class Loop {
           t.shortfall = std::max(t.shortfall, outcome_.shortfall[i]);
         }
         if (outcome_.lifted[i]) ++t.lifted;
-        // The hardness table is read at T_s (friction, hardness, wear) and, by the brush
-        // patch's block modulus, at T_b.
+        // The hardness table is read at T_s (hardness, wear) and, by the brush patch's
+        // block shear modulus, at T_b (tire/brush_tire.cc).
         const common::Table1D& table = corner.rubber().hardness_table();
         const double out_s = table.OutsideBy(corner.temperatures().surface);
-        const double out_b = table.OutsideBy(corner.temperatures().bulk);
-        if (out_s != 0.0 || out_b != 0.0) {
+        if (out_s != 0.0) {
           ++t.held;
-          const double e = std::abs(out_s) >= std::abs(out_b) ? out_s : out_b;
-          if (std::abs(e) > std::abs(t.excursion)) t.excursion = e;
+          if (std::abs(out_s) > std::abs(t.excursion)) t.excursion = out_s;
+        }
+        if (brush_) {
+          const double out_b = table.OutsideBy(corner.temperatures().bulk);
+          if (out_b != 0.0) {
+            ++t.held_bulk;
+            if (std::abs(out_b) > std::abs(t.excursion_bulk)) t.excursion_bulk = out_b;
+          }
         }
         const double deflection = corner.load() / corner.vertical_stiffness();
         if (deflection > 0.5 * s_.corner.structure.unloaded_radius && !outcome_.lifted[i]) {
@@ -438,15 +446,24 @@ class Loop {
                                   kMinLoad),
                       kNaN, t.lifted);
       }
+      const common::Table1D& table = corner.rubber().hardness_table();
+      const double lo = common::KelvinToCelsius(table.x().front());
+      const double hi = common::KelvinToCelsius(table.x().back());
       if (t.held > 0) {
-        const common::Table1D& table = corner.rubber().hardness_table();
-        warnings_.Add(
-            "table_held_at_end", where + ", table 'hardness'",
-            fmt::format("tread temperature outside the hardness table's range [{:.6g}, {:.6g}] C; "
-                        "the hardness was held at the end value",
-                        common::KelvinToCelsius(table.x().front()),
-                        common::KelvinToCelsius(table.x().back())),
-            t.excursion, t.held);
+        warnings_.Add("table_held_at_end", where + ", table 'hardness' at T_s",
+                      fmt::format("tread surface temperature outside the hardness table's range "
+                                  "[{:.6g}, {:.6g}] C; the hardness (wear, friction) was held at "
+                                  "the end value",
+                                  lo, hi),
+                      t.excursion, t.held);
+      }
+      if (t.held_bulk > 0) {
+        warnings_.Add("table_held_at_end", where + ", table 'hardness' at T_b",
+                      fmt::format("tread bulk temperature outside the hardness table's range "
+                                  "[{:.6g}, {:.6g}] C; the block shear modulus was taken at the "
+                                  "end value",
+                                  lo, hi),
+                      t.excursion_bulk, t.held_bulk);
       }
       if (t.deflection > 0) {
         warnings_.Add("clamped", where + ", loaded_radius",
@@ -693,6 +710,7 @@ class Loop {
   double h_limit_ = 0.0;        // tread depth - minimum tread depth [m]
   double run_distance_ = 0.0;   // distance of the phases rolled so far (and projection) [m]
   bool in_projection_ = false;  // re-simulating cycles of the fast-forward
+  bool brush_ = false;          // the brush patch reads the hardness table at T_b too
   std::string phase_name_;
   // Linear projection bookkeeping.
   std::vector<std::vector<double>> map_before_, map_after_;

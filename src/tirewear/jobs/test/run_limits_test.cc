@@ -101,7 +101,9 @@ TEST(RunLimits, TimeStepFarBelowThePhaseIsRefusedNamingTheKeyNotRunAsOneStep) {
     EXPECT_THAT(e.what(), HasSubstr("r25b_drum.toml"));
     EXPECT_THAT(e.what(), HasSubstr("key 'simulation.time_step_s'"));
     EXPECT_THAT(e.what(), HasSubstr("phase 'run1'"));
-    EXPECT_THAT(e.what(), HasSubstr("1e+10"));
+    // 10 s / 1e-12 s = 1e13 steps against the bound of 1e10 (sim::kMaxStepsPerPhase).
+    EXPECT_THAT(e.what(), HasSubstr("10000000000000 steps"));
+    EXPECT_THAT(e.what(), HasSubstr("bound of 10000000000 steps per phase"));
   }
 }
 
@@ -133,10 +135,21 @@ TEST(RunLimits, PhaseRunsItsWholeDuration) {
 // ---------------------------------------------------------------------------------------------
 // Item 4: warnings.
 
+const common::Warning* FindAt(const RunResult& r, const std::string& code,
+                              const std::string& where) {
+  for (const common::Warning& w : r.warnings.items()) {
+    if (w.code == code && w.where == where) return &w;
+  }
+  return nullptr;
+}
+
 // The default drum scenario, checked rather than assumed: its demand (m_eq a + f0) / 2 stays
-// below mu F_z (existing drum test: no saturated step), its load is far above kMinLoad and its
-// RRC polynomial positive; whether the tread leaves the hardness table's 10-60 C range is read
-// from the run's own maximum temperature.
+// below mu F_z (the drum test: no saturated step), its load (978.6 N) is far above kMinLoad, its
+// RRC polynomial positive and its deflection F_z / k_z = 9.8 mm far below R0 / 2. Whether a
+// temperature leaves the hardness table's 10-60 C range is read from the run's own time series
+// (1 Hz rows, a subset of the steps) and its maximum surface temperature: the surface stays
+// inside, the bulk node (hysteresis heat) goes beyond 60 C, where the brush patch reads its
+// block modulus.
 TEST(RunWarnings, DefaultDrumScenarioWarnsOnlyOfWhatItsFiguresShow) {
   const Scenario s = io::ReadScenarioFile(TIREWEAR_SOURCE_DIR "/scenarios/r25b_drum.toml");
   const RunResult r = RunScenario(s);
@@ -145,13 +158,40 @@ TEST(RunWarnings, DefaultDrumScenarioWarnsOnlyOfWhatItsFiguresShow) {
   EXPECT_EQ(Find(r, "tread_end_of_life"), nullptr);
   EXPECT_EQ(Find(r, "clamped"), nullptr);
   EXPECT_FALSE(r.end_of_life.reached);
-  const double t_max = r.total.max_tread_temperature;
-  const double table_top = s.corner.rubber.hardness_temperature.back();
-  const double table_bottom = s.corner.rubber.hardness_temperature.front();
-  const bool inside =
-      t_max <= table_top && s.corner.initial_temperature >= table_bottom;  // surface node
-  if (inside) {
-    EXPECT_EQ(Find(r, "table_held_at_end"), nullptr);
+  const double top_c = common::KelvinToCelsius(s.corner.rubber.hardness_temperature.back());
+  const double bottom_c = common::KelvinToCelsius(s.corner.rubber.hardness_temperature.front());
+  const std::size_t nc = r.timeseries_columns.size();
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find(r.timeseries_columns.begin(), r.timeseries_columns.end(), name) -
+        r.timeseries_columns.begin());
+  };
+  const std::size_t cs = column("surface_temperature_c"), cb = column("bulk_temperature_c");
+  ASSERT_LT(cb, nc);
+  const bool surface_inside =
+      r.total.max_tread_temperature <= s.corner.rubber.hardness_temperature.back() &&
+      s.corner.initial_temperature >= s.corner.rubber.hardness_temperature.front();
+  for (const std::string phase : {"WT1", "WT2", "WT3"}) {
+    std::int64_t surface_out = 0, bulk_out = 0;
+    for (std::size_t row = 0; row < r.timeseries_phase.size(); ++row) {
+      if (r.timeseries_phase[row] != phase) continue;
+      const double ts = r.timeseries[row * nc + cs], tb = r.timeseries[row * nc + cb];
+      surface_out += (ts > top_c || ts < bottom_c) ? 1 : 0;
+      bulk_out += (tb > top_c || tb < bottom_c) ? 1 : 0;
+    }
+    const std::string where = "phase '" + phase + "', tire 'tire', table 'hardness' at ";
+    const common::Warning* ws = FindAt(r, "table_held_at_end", where + "T_s");
+    const common::Warning* wb = FindAt(r, "table_held_at_end", where + "T_b");
+    if (surface_inside) {
+      EXPECT_EQ(ws, nullptr) << phase;
+    } else if (surface_out > 0) {
+      ASSERT_NE(ws, nullptr) << phase;
+      EXPECT_GE(ws->count, surface_out);
+    }
+    if (bulk_out > 0) {
+      ASSERT_NE(wb, nullptr) << phase;
+      EXPECT_GE(wb->count, bulk_out);  // rows are a subset of the steps
+    }
   }
   // summary.json: the list is always there.
   const nlohmann::json j = nlohmann::json::parse(io::SummaryJson(r));
@@ -194,8 +234,9 @@ TEST(RunWarnings, DemandAboveMuFzGivesSlipSaturatedWithTheCoulombShortfall) {
   EXPECT_THAT(line, HasSubstr("warning: slip_saturated: phase 'run1', tire 'tire': 100 steps, "
                               "force shortfall up to "));
   EXPECT_THAT(line, HasSubstr(" N\n"));
+  // Full sliding heats the tread beyond the hardness table: reported too, after it.
   const nlohmann::json j = nlohmann::json::parse(io::SummaryJson(r));
-  ASSERT_EQ(j["warnings"].size(), 1u);
+  ASSERT_GE(j["warnings"].size(), 1u);
   EXPECT_EQ(j["warnings"][0]["code"], "slip_saturated");
   EXPECT_EQ(j["warnings"][0]["count"], StepsPerHold(s));
   EXPECT_DOUBLE_EQ(j["warnings"][0]["worst"].get<double>(), w->worst);
@@ -240,7 +281,7 @@ TEST(RunWarnings, TemperatureBeyondTheHardnessTableGivesTableHeldAtEnd) {
   const RunResult r = RunScenario(s);
   const common::Warning* w = Find(r, "table_held_at_end");
   ASSERT_NE(w, nullptr);
-  EXPECT_EQ(w->where, "phase 'run1', tire 'tire', table 'hardness'");
+  EXPECT_EQ(w->where, "phase 'run1', tire 'tire', table 'hardness' at T_s");
   EXPECT_EQ(w->count, StepsPerHold(s));
   EXPECT_GE(w->worst, hot - top - 1e-9);
   // The hardness held: the table's end value, 40.5 Shore A in the scenario file.
@@ -270,8 +311,17 @@ TEST(RunWarnings, DeterministicOrderAndBytes) {
   const RunResult a = RunScenario(s);
   const RunResult b = RunScenario(s);
   EXPECT_EQ(io::SummaryJson(a), io::SummaryJson(b));
+  ASSERT_EQ(a.warnings.items().size(), b.warnings.items().size());
+  for (std::size_t i = 0; i < a.warnings.items().size(); ++i) {
+    EXPECT_EQ(a.warnings.items()[i].where, b.warnings.items()[i].where);
+    EXPECT_EQ(a.warnings.items()[i].count, b.warnings.items()[i].count);
+  }
+  // The saturated phases heat the tread beyond the hardness table (reported too); the other
+  // codes come phase by phase.
   std::vector<std::string> keys;
-  for (const auto& w : a.warnings.items()) keys.push_back(w.code + " @ " + w.where);
+  for (const auto& w : a.warnings.items()) {
+    if (w.code != "table_held_at_end") keys.push_back(w.code + " @ " + w.where);
+  }
   EXPECT_THAT(keys, ::testing::ElementsAre("slip_saturated @ phase 'run1', tire 'tire'",
                                            "wheel_lift @ phase 'lifted', tire 'tire'",
                                            "slip_saturated @ phase 'run2', tire 'tire'"));
@@ -280,11 +330,13 @@ TEST(RunWarnings, DeterministicOrderAndBytes) {
 // ---------------------------------------------------------------------------------------------
 // Item 3: end of tread life.
 
-/// A wear coefficient 1e5 times the calibrated one wears the 3 mm tread through within the
-/// first 10 s hold (the calibrated one loses about 1 g in 900 s of WT1; the tread holds
-/// rho x h0 x w x 2 pi R0 = 626 g).
+/// A wear coefficient 1e5 times the calibrated one and a demand of 1000 N (below mu_0 F_z =
+/// 1566 N) wear the 3 mm tread through within the first 10 s hold (the calibrated coefficient
+/// loses about 1 g in the 900 s of WT1; the tread holds rho x h0 x w x 2 pi R0 = 626 g).
 Scenario WearsThrough(double min_tread_depth) {
   Scenario s = HoldDrum({"run1", "rest1", "run2"});
+  s.rig.drum.driven_wheels = 1;
+  s.rig.drum.road_load_f0 = 1000.0;
   s.corner.wear_law.archard_hardness_k *= 1e5;
   s.corner.min_tread_depth = min_tread_depth;
   return s;
@@ -357,7 +409,7 @@ TEST(EndOfLife, TreadGoneIsCutAtTheTreadDepthAndMassIsConserved) {
 // end of life, in the projection, at the projection's distance.
 TEST(EndOfLife, ProjectionStoppedByTheTreadReportsEndOfLifeAtItsDistance) {
   Scenario s = HoldDrum({"run1"});
-  s.corner.wear_law.archard_hardness_k *= 100.0;
+  s.corner.wear_law.archard_hardness_k *= 1000.0;
   s.projection.target_distance = 40000e3;  // 40,000 km (Schuette and Sextro's projection)
   const RunResult r = RunScenario(s);
   ASSERT_TRUE(r.projection.enabled);
