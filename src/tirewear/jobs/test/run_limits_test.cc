@@ -423,6 +423,41 @@ TEST(EndOfLife, ProjectionStoppedByTheTreadReportsEndOfLifeAtItsDistance) {
   EXPECT_NE(Find(r, "tread_end_of_life"), nullptr);
 }
 
+// The linear projection (projection.phase) scales one phase's wear with distance, so the depth
+// reaches the limit h0 - h_min at target x (h0 - h_min) / (depth at the target): it is cut
+// there, at exactly the limit, and reports the end of life.
+TEST(EndOfLife, LinearProjectionIsCutWhereItsDeepestStripReachesTheLimit) {
+  Scenario s = HoldDrum({"run1"});
+  s.corner.wear_law.archard_hardness_k *= 1000.0;
+  s.projection.target_distance = 40000e3;
+  s.projection.phase = "run1";
+  const RunResult r = RunScenario(s);
+  const double h_limit = s.corner.structure.tread_depth - s.corner.min_tread_depth;
+  ASSERT_TRUE(r.projection.limited_by_tread);
+  EXPECT_NEAR(r.projection.max_depth, h_limit, 1e-12);
+  EXPECT_LT(r.projection.distance, r.projection.target_distance);
+  ASSERT_TRUE(r.end_of_life.reached);
+  EXPECT_EQ(r.end_of_life.phase, "projection");
+  EXPECT_DOUBLE_EQ(r.end_of_life.distance, r.projection.distance);
+  // Mass and depth scale together: mass / max_depth is the same before and after the cut,
+  // so the projected mass at the limit is below the tread's mass.
+  EXPECT_LE(r.projection.mass_loss, TreadMass(s));
+}
+
+// A minimum tread depth at or above the tread depth leaves no wear to do: refused naming the
+// key (a scenario built in code; the reader refuses it first).
+TEST(EndOfLife, MinimumTreadDepthAtOrAboveTheTreadIsRefused) {
+  Scenario s = HoldDrum({"run1"});
+  s.corner.min_tread_depth = s.corner.structure.tread_depth;
+  try {
+    RunScenario(s);
+    FAIL() << "expected an InputError";
+  } catch (const common::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("r25b_drum.toml: key 'wear.min_tread_depth_mm': must be in "
+                                    "[0, 3 mm) (below the tread depth), got 3 mm"));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Item 5 (runtime model errors): a model's std::invalid_argument during the run names the
 // scenario file and the phase.
