@@ -388,7 +388,11 @@ class Loop {
           }
         }
         const double deflection = corner.load() / corner.vertical_stiffness();
-        if (deflection > 0.5 * s_.corner.structure.unloaded_radius && !outcome_.lifted[i]) {
+        // Held at R0 / 2 only where no footprint gives the geometry (UniTire's radius, the
+        // whole-patch wear law, the corner's patch length); the brush footprint refuses a
+        // deflection beyond its combined radius instead.
+        if (deflection > 0.5 * s_.corner.structure.unloaded_radius && !outcome_.lifted[i] &&
+            (corner.footprint() == nullptr || !corner.element_wear())) {
           ++t.deflection;
           t.deflection_worst = std::max(t.deflection_worst, deflection);
         }

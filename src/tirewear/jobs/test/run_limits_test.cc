@@ -301,6 +301,25 @@ TEST(RunWarnings, NegativeRollingResistancePolynomialIsReportedAsClamped) {
   EXPECT_DOUBLE_EQ(w->worst, -0.01);
 }
 
+// The brush footprint on the drum refuses a deflection F_z / k_z beyond the combined radius
+// R_c = R0 R_d / (R0 + R_d) = 102.3 mm: k_z = 33.981 + 0.8 x 82.74 = 100.17 N/mm (scenario
+// file), so 15 kN asks for 149.7 mm. The model's std::invalid_argument reaches the user naming
+// the scenario file and the phase (issue 8 item 5), not as a bare model message.
+TEST(RunErrors, DeflectionBeyondTheFootprintNamesScenarioAndPhase) {
+  Scenario s = HoldDrum({"run1"});
+  s.phases[0].load = 15000.0;
+  const double kz = s.corner.structure.VerticalStiffness(s.corner.inflation_pressure);
+  const double r0 = s.corner.structure.unloaded_radius, rd = s.rig.drum.drum_radius;
+  ASSERT_GT(15000.0 / kz, r0 * rd / (r0 + rd));
+  try {
+    RunScenario(s);
+    FAIL() << "expected an InputError";
+  } catch (const common::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("r25b_drum.toml: key 'phase 'run1'': during the run: "
+                                    "ComputeFootprint: deflection"));
+  }
+}
+
 // Warnings are per (code, where) in order of first occurrence, and two runs give the same
 // list and byte-identical summary.json.
 TEST(RunWarnings, DeterministicOrderAndBytes) {
