@@ -86,7 +86,7 @@ sim::RunResult RunWithProgress(const sim::Scenario& s, const std::string& output
   ProgressLine progress(s.output.progress);
   sim::RunOptions opt;
   opt.record_timeseries = s.output.timeseries_rate > 0;
-  opt.progress = [&](double f) { progress(f); };
+  opt.progress = [&](double f, const std::string& where) { progress(f, where); };
   sim::RunResult r = sim::RunScenario(s, opt);
   progress.Clear();
   io::WriteResults(r, output);
@@ -103,7 +103,7 @@ int RunCommand(const std::string& scenario_path, std::string output, bool dump,
   }
   if (output.empty()) output = s.output.directory;
   const sim::RunResult r = RunWithProgress(s, output);
-  std::cout << io::SummaryTable(r) << "results: " << output << "\n";
+  std::cout << io::SummaryTable(r) << io::WarningSummary(r) << "results: " << output << "\n";
   return 0;
 }
 
@@ -125,7 +125,7 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
             << " g (measured " << mass_g << " g)\n";
   std::cout << "calibrated scenario: " << write_path << "\n";
   const sim::RunResult r = RunWithProgress(s, output);
-  std::cout << io::SummaryTable(r) << "results: " << output << "\n";
+  std::cout << io::SummaryTable(r) << io::WarningSummary(r) << "results: " << output << "\n";
   return 0;
 }
 

@@ -321,7 +321,7 @@ class Loop {
     }
     time_ += p.duration;
     done_time_ += p.duration;
-    Progress();
+    Progress(-1, p.name);
   }
 
   double MeasuredTemperature(double t) const {
@@ -416,7 +416,7 @@ class Loop {
         rec->timeseries_phase.push_back(p.name);
         next_record += ts_period_;
       }
-      if ((k & 1023) == 0) Progress(done_time_ + c.t1);
+      if ((k & 1023) == 0) Progress(done_time_ + c.t1, p.name);
       if (worn_out) {
         rolled = c.t1;
         break;
@@ -485,9 +485,10 @@ class Loop {
     }
   }
 
-  void Progress(double done = -1) const {
+  void Progress(double done, const std::string& phase) const {
     if (opt_.progress && total_time_ > 0) {
-      opt_.progress(std::min(1.0, (done < 0 ? done_time_ : done) / total_time_));
+      opt_.progress(std::min(1.0, (done < 0 ? done_time_ : done) / total_time_),
+                    in_projection_ ? "projection (" + phase + ")" : "phase '" + phase + "'");
     }
   }
 

@@ -152,7 +152,7 @@ struct RunOptions {
   /// Stop after this phase (inclusive); empty = all phases. Used by calibration.
   std::string stop_after_phase;
   /// Called now and then with the fraction of simulated time done.
-  std::function<void(double)> progress;
+  std::function<void(double fraction, const std::string& where)> progress;
 };
 
 /// Runs the scenario on the rig it names (MakeRig, sim/rigs/make_rig.h). Throws
