@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -19,6 +22,7 @@
 #include "tirewear/io/value_check.h"
 #include "tirewear/io/vehicle_file.h"
 #include "tirewear/road/iso8608.h"
+#include "tirewear/sim/run_budget.h"
 
 namespace tirewear::io {
 namespace {
@@ -40,6 +44,286 @@ constexpr Unit kCelsius{1.0, common::kKelvinOffset};
 constexpr Unit kNPerMm{1e3, 0.0};
 constexpr Unit kMpaPerM{1e6, 0.0};
 constexpr Unit kMm3{1e-9, 0.0};
+
+const char* RigName(RigType t) {
+  switch (t) {
+    case RigType::kDrum:
+      return "drum";
+    case RigType::kFlatTrack:
+      return "flat_track";
+    case RigType::kRearAxle:
+      return "rear_axle";
+    case RigType::kMultiAxle:
+      return "multi_axle";
+  }
+  return "?";
+}
+
+bool OneOf(std::string_view key, std::initializer_list<std::string_view> keys) {
+  for (auto k : keys) {
+    if (k == key) return true;
+  }
+  return false;
+}
+
+/// Why key `key` of section `section` ("rig", "phase", "road", ...) is not used by the rig and
+/// models scenario s chose, or "" when it is used. One rule list serves the reader (such a key
+/// is an error) and the writer (--dump-scenario leaves it out). What each rig reads:
+/// sim/rigs/*.cc and sim/phase_inputs.cc.
+std::string UnusedReason(const Scenario& s, std::string_view section, std::string_view key) {
+  const RigType rig = s.rig.type;
+  const std::string by_rig = fmt::format("not used by rig.type = \"{}\"", RigName(rig));
+  const bool vehicle = rig == RigType::kRearAxle || rig == RigType::kMultiAxle;
+  if (section == "rig" || section == "phase") {
+    if (section == "rig" &&
+        OneOf(key, {"drum_diameter_mm", "equivalent_mass_kg", "driven_wheels", "road_load_n",
+                    "road_load_n_per_ms", "road_load_n_per_ms2"}) &&
+        rig != RigType::kDrum) {
+      return by_rig + " (only the drum rig has a drum and its road-load demand)";
+    }
+    if (OneOf(key, {"slip_ratio", "speed_kmh", "distance_km"}) && rig == RigType::kDrum) {
+      return by_rig +
+             " (the drum rig takes its speed from the phase's profile or trace and solves the "
+             "slip ratio for the drum's force demand)";
+    }
+    if (OneOf(key, {"load_n", "camber_deg", "slip_angle_deg", "slip_ratio", "speed_kmh",
+                    "distance_km"}) &&
+        vehicle) {
+      return by_rig +
+             " (the vehicle's loads, camber and slip come from its suspension and the slip "
+             "solve; its speed from the phase's profile or trace)";
+    }
+    return {};
+  }
+  if (section == "road") {
+    if (rig != RigType::kRearAxle) {
+      return by_rig + " (only the rear axle runs on a [road])";
+    }
+    if (OneOf(key, {"class", "seed", "length_m", "step_mm", "coherence", "num_waves"}) &&
+        s.rig.road.type != RoadType::kIso8608) {
+      return "not used unless road.type = \"iso8608\"";
+    }
+    if (key == "file" && s.rig.road.type != RoadType::kCsv) {
+      return "not used unless road.type = \"csv\"";
+    }
+    return {};
+  }
+  if (section == "friction") {
+    const bool constant = s.corner.friction.model == tire::FrictionModel::kConstant;
+    if (constant && OneOf(key, {"mu_0", "mu_s", "mu_1", "v_m_ms", "shape_n", "wlf_shift",
+                                "wlf_c1", "wlf_c2_k", "glass_temperature_c"})) {
+      return "not used by friction.model = \"constant\" (mu and the pressure factor only)";
+    }
+    if (!constant && key == "mu") {
+      return "not used by friction.model = \"unitire\" (mu_0, mu_s, mu_1, v_m_ms, shape_n)";
+    }
+    return {};
+  }
+  if (section == "thermal") {
+    if (s.corner.temperature_from_trace &&
+        OneOf(key, {"surface_heat_capacity_j_per_k", "bulk_heat_capacity_j_per_k",
+                    "gas_heat_capacity_j_per_k", "friction_heat_fraction",
+                    "hysteresis_bulk_fraction", "air_conductance_w_per_k",
+                    "air_conductance_speed_w_per_k_per_ms08", "road_conductance_w_per_k",
+                    "surface_bulk_conductance_w_per_k", "bulk_gas_conductance_w_per_k",
+                    "gas_ambient_conductance_w_per_k"})) {
+      return "not used by thermal.model = \"trace\" (the measured temperature replaces the "
+             "thermal model)";
+    }
+    if (!s.corner.temperature_from_trace && key == "trace_file") {
+      return "not used by thermal.model = \"lumped\" (a trace_file needs model = \"trace\")";
+    }
+    return {};
+  }
+  if (section == "wear") {
+    const auto law = s.corner.wear_law.kind;
+    const std::string by_law = fmt::format("not used by wear.law = \"{}\"",
+                                           std::string(wear::WearLawName(law)));
+    if (key == "archard_k" && law != wear::WearLawKind::kArchard) return by_law;
+    if (key == "archard_hardness_k_mm3_shore_per_j" && law != wear::WearLawKind::kArchardHardness)
+      return by_law;
+    if (key == "energy_coefficient_mm3_per_j" && law != wear::WearLawKind::kEnergy) return by_law;
+    // The whole-patch wear (wear/wear_law.h WholePatchWear) is the power law whatever the
+    // element law: used with patch_model = "whole_patch", with UniTire (no element outputs)
+    // and by the n-axle vehicle's lateral wear.
+    const bool whole_patch = s.corner.patch_wear == sim::PatchWearModel::kWholePatch ||
+                             s.corner.tire_model == sim::TireModelKind::kUniTire ||
+                             rig == RigType::kMultiAxle;
+    if (OneOf(key, {"power_law_k1_kg_per_m2_s", "power_law_k2"}) &&
+        law != wear::WearLawKind::kPowerLaw && !whole_patch) {
+      return by_law + " (nor by any whole-patch wear)";
+    }
+    return {};
+  }
+  if (section == "projection") {
+    if (!(s.projection.target_distance > 0) && key != "target_distance_km") {
+      return "not used while projection.target_distance_km = 0 (the projection is off)";
+    }
+    return {};
+  }
+  return {};
+}
+
+/// Scenario names (and others that form a path) must be one plain path component.
+std::string NameProblemOf(std::string_view name) {
+  if (name.empty()) return "expected a non-empty name";
+  if (name == "." || name == ".." || name.find("..") != std::string_view::npos)
+    return "expected a name without '..' (it forms a path under results/)";
+  if (name.front() == '.') return "expected a name that does not start with '.' (a hidden path)";
+  for (char ch : name) {
+    if (ch == '/' || ch == '\\')
+      return "expected a name without '/' or '\\' (it forms one folder under results/)";
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      return "expected a name without control characters";
+  }
+  return {};
+}
+
+/// Description, unit and source note of each scenario key, written as a comment before the
+/// key by --dump-scenario. Defined once, next to the field lists; the words follow the
+/// comments beside the fields (sim/scenario.h, tire/*.h, thermal/thermal_model.h,
+/// wear/wear_law.h, vehicle/*.h) and docs/model_reference.md. ESTIMATE marks values that no
+/// measurement gives (tire/unitire.h).
+std::string_view KeyDoc(std::string_view section, std::string_view key) {
+  static const std::map<std::string, std::string_view, std::less<>> kDocs = {
+      {"scenario.name", "scenario name; names the results folder results/<name>"},
+      {"scenario.description", "free text"},
+      {"tire.name", "tire name (labels)"},
+      {"tire.model", "tire force model: brush patch (F_x, F_y, M_z) or UniTire (F_y only)"},
+      {"tire.unloaded_radius_mm", "R0, unloaded radius [mm]"},
+      {"tire.tread_width_mm", "w_t, tread width [mm]"},
+      {"tire.tread_depth_mm", "h0, new tread depth [mm]; wear stops at wear.min_tread_depth_mm"},
+      {"tire.tread_density_kg_m3", "rho, tread rubber density [kg/m^3]"},
+      {"tire.net_to_gross", "eta, net-to-gross ratio [-] in (0, 1] (1 for a slick)"},
+      {"tire.vertical_stiffness_base_n_per_mm", "k_z0, vertical stiffness at zero pressure [N/mm]"},
+      {"tire.vertical_stiffness_per_pressure_n_per_mm_per_kpa",
+       "k_zp, vertical stiffness per inflation pressure [N/mm per kPa]"},
+      {"tire.crown_drop_mm", "c, crown drop at the tread edge [mm]"},
+      {"tire.crown_exponent", "n, crown shape exponent [-]"},
+      {"tire.load_share_exponent", "m, strip load-share exponent [-]"},
+      {"tire.num_strips", "N_y, lateral strips of the patch and tread map [-]"},
+      {"tire.pressure_kpa", "p_cold, cold inflation pressure [kPa]"},
+      {"tire.gas_law", "inflation pressure follows the gas temperature, p = p_cold T_g / T_cold"},
+      {"tire.rolling_resistance_coefficient", "RRC constant term [-]"},
+      {"tire.rolling_resistance_speed_s_per_m", "RRC speed term [s/m]"},
+      {"tire.rolling_resistance_speed2_s2_per_m2", "RRC speed^2 term [s^2/m^2]"},
+      {"tire.relaxation_length_x_mm", "sigma_kappa, longitudinal relaxation length [mm] (0 = no lag)"},
+      {"tire.relaxation_length_y_mm", "sigma_alpha, lateral relaxation length [mm] (0 = no lag)"},
+      {"tire.camber_reduction_factor",
+       "epsilon_gamma, camber reduction factor [-] in [0, 1] (Pacejka, Tire and Vehicle Dynamics, "
+       "3rd ed., 3.4 and 4.3.3)"},
+      {"unitire.reference_load_n", "F_z0 [N]. ESTIMATE: rated load of a crane tire"},
+      {"unitire.s1", "s1 [-]. ESTIMATE"},
+      {"unitire.s2", "s2 [N^(1/2)]. ESTIMATE"},
+      {"unitire.s3", "s3 [rad^(1/2)]. ESTIMATE"},
+      {"unitire.s4", "s4 [rad^(1/2)]. ESTIMATE"},
+      {"unitire.s5", "s5 [rad^(1/2)]. ESTIMATE"},
+      {"unitire.mu_0", "mu_0, peak friction coefficient [-]. ESTIMATE"},
+      {"unitire.mu_s", "mu_s, high-speed friction coefficient [-]. ESTIMATE"},
+      {"unitire.mu_1", "mu_1, friction shape exponent [-]. ESTIMATE"},
+      {"unitire.v_m_ms", "v_m, sliding speed scale [m/s]. ESTIMATE"},
+      {"contact_patch.num_elements", "N_x, elements along each strip [-]"},
+      {"contact_patch.micro_slip", "micro-slip kinematics of the patch (wheel speed, drum radius)"},
+      {"contact_patch.carcass_stiffness_mpa_per_m", "c_carcass [MPa/m]; 0 = rigid carcass"},
+      {"friction.model", "friction law: constant mu, or UniTire's speed-dependent mu"},
+      {"friction.mu", "mu, constant friction coefficient [-]"},
+      {"friction.mu_0", "mu_0, peak friction coefficient [-]"},
+      {"friction.mu_s", "mu_s, high-speed friction coefficient [-]"},
+      {"friction.mu_1", "mu_1, shape exponent [-]"},
+      {"friction.v_m_ms", "v_m, sliding speed of the peak [m/s]"},
+      {"friction.shape_n", "N, shape parameter [-] in (0, 1]"},
+      {"friction.wlf_shift", "apply the WLF temperature shift to the sliding speed"},
+      {"friction.wlf_c1", "WLF C1 [-]"},
+      {"friction.wlf_c2_k", "WLF C2 [K]"},
+      {"friction.glass_temperature_c", "T_g, glass temperature [C]; T_ref = T_g + 50 K"},
+      {"friction.pressure_exponent", "n_q, pressure exponent of mu [-] (0 = none)"},
+      {"friction.reference_pressure_kpa", "q_ref, reference contact pressure [kPa]"},
+      {"rubber.hardness_temperature_c", "hardness table abscissa T [C], strictly increasing"},
+      {"rubber.hardness_shore_a", "hardness table ordinate H [Shore A]"},
+      {"rubber.interpolation", "hardness table interpolation (held at its ends)"},
+      {"thermal.model", "lumped three-node thermal model, or a measured temperature trace"},
+      {"thermal.trace_file", "CSV time_s,temperature_c driving hardness and friction"},
+      {"thermal.initial_temperature_c", "all nodes at start [C]"},
+      {"thermal.ambient_temperature_c", "T_amb, ambient air [C]"},
+      {"thermal.road_temperature_c", "T_road, road or drum surface [C]"},
+      {"thermal.surface_heat_capacity_j_per_k", "C_s, tread surface node [J/K]"},
+      {"thermal.bulk_heat_capacity_j_per_k", "C_b, tread bulk node [J/K]"},
+      {"thermal.gas_heat_capacity_j_per_k", "C_g, inflation gas node [J/K]"},
+      {"thermal.friction_heat_fraction", "alpha_f, friction heat into the tire [-] (the rest to the road)"},
+      {"thermal.hysteresis_bulk_fraction", "f_h, hysteresis heat into the bulk [-]"},
+      {"thermal.air_conductance_w_per_k", "h0, surface-air conductance at rest [W/K]"},
+      {"thermal.air_conductance_speed_w_per_k_per_ms08", "h1, speed term [W/K per (m/s)^0.8]"},
+      {"thermal.road_conductance_w_per_k", "G_road, surface-road conductance [W/K]"},
+      {"thermal.surface_bulk_conductance_w_per_k", "G_sb [W/K]"},
+      {"thermal.bulk_gas_conductance_w_per_k", "G_bg [W/K]"},
+      {"thermal.gas_ambient_conductance_w_per_k", "G_ga [W/K]"},
+      {"wear.law", "wear law (wear/wear_law.h)"},
+      {"wear.archard_k", "k, Archard coefficient [-] (law = archard)"},
+      {"wear.archard_hardness_k_mm3_shore_per_j", "K [mm^3 Shore A / J] (law = archard_hardness)"},
+      {"wear.energy_coefficient_mm3_per_j", "e_f, worn volume per friction energy [mm^3/J]"},
+      {"wear.power_law_k1_kg_per_m2_s", "k1 [kg/(m^2 s) per (W/m^2)^k2] (power law, whole patch)"},
+      {"wear.power_law_k2", "k2, power-law exponent [-]"},
+      {"wear.patch_model", "element-wise or whole-patch wear (auto: element-wise where possible)"},
+      {"wear.num_sectors", "N_s, circumferential sectors of the tread map [-]"},
+      {"wear.step_depth_mm", "wear-step depth trigger [mm]"},
+      {"wear.step_distance_km", "wear-step distance trigger [km] (0 = off)"},
+      {"wear.min_tread_depth_mm", "end of life: the run stops when the remaining depth falls below [mm]"},
+      {"rig.type", "the rig: drum, flat track, rear axle on a road, or n-axle vehicle"},
+      {"rig.drum_diameter_mm", "drum diameter [mm]"},
+      {"rig.equivalent_mass_kg", "m_eq, vehicle mass the drum simulates [kg]"},
+      {"rig.driven_wheels", "wheels sharing the drum's force demand [-]"},
+      {"rig.road_load_n", "f0, road-load constant term [N]"},
+      {"rig.road_load_n_per_ms", "f1, road-load speed term [N/(m/s)]"},
+      {"rig.road_load_n_per_ms2", "f2, road-load speed^2 term [N/(m/s)^2]"},
+      {"rig.load_n", "F_z, wheel load [N]"},
+      {"rig.camber_deg", "gamma, camber [deg]"},
+      {"rig.slip_angle_deg", "alpha, slip angle [deg] (drum: toe)"},
+      {"rig.slip_ratio", "kappa, slip ratio [-]"},
+      {"rig.speed_kmh", "V, speed [km/h]"},
+      {"vehicle.file", "vehicle file (TOML, io/vehicle_file.h)"},
+      {"vehicle.model", "nonlinear or linear vehicle model"},
+      {"vehicle.compare_linear", "also run the linear model on the same inputs"},
+      {"vehicle.initial_toe_deg", "replaces every wheel's toe offset [deg]"},
+      {"vehicle.target_distance_km", "the sample traces' wear scaled to this distance [km]"},
+      {"road.type", "flat, ISO 8608 random, or a measured CSV profile"},
+      {"road.class", "ISO 8608 road class A ... H"},
+      {"road.seed", "random phases (same seed, same road)"},
+      {"road.length_m", "generated length [m]; the profile repeats beyond it"},
+      {"road.step_mm", "sample spacing [mm]"},
+      {"road.coherence", "left/right coherence [-] in [0, 1]"},
+      {"road.num_waves", "cap on the number of cosines (0 = every harmonic in the band)"},
+      {"road.file", "CSV distance_m,left_mm,right_mm"},
+      {"simulation.time_step_s", "dt while rolling [s]"},
+      {"simulation.rest_time_step_s", "dt while resting [s]"},
+      {"simulation.slip_force_tolerance_n", "|F_x - F_x,demand| tolerance of the slip solve [N]"},
+      {"simulation.patch_time_step_s", "axle: contact patch evaluated every this [s] (0 = every step)"},
+      {"simulation.max_memory_mb",
+       "bound on the run's estimated memory [MiB]; a scenario beyond it is refused before "
+       "allocating"},
+      {"simulation.max_steps", "bound on the run's integration steps [-]"},
+      {"output.timeseries_rate_hz", "time-series rows per simulated second [Hz]; 0 = none"},
+      {"output.directory", "results folder (default results/<scenario name>)"},
+      {"output.progress", "progress line on a terminal"},
+      {"projection.target_distance_km", "project the wear to this distance [km] (0 = off)"},
+      {"projection.max_update_depth_mm", "largest depth added by one scaled update [mm]"},
+      {"projection.phase", "\"\" = fast-forward the reported phases; else that phase, linearly"},
+      {"phase.name", "phase name"},
+      {"phase.rest", "stationary (cooling): thermal only"},
+      {"phase.report", "appear in the summary and in the total"},
+      {"phase.duration_s", "[s]; 0 = the duration of the phase's inputs"},
+      {"phase.profile", "a [profile.NAME] giving the speed"},
+      {"phase.trace_file", "CSV with any of speed, load, slip_angle, slip_ratio, camber, steer"},
+      {"phase.distance_km", "flat track: run this distance at constant speed [km]"},
+      {"phase.load_n", "F_z for this phase [N]"},
+      {"phase.speed_kmh", "V for this phase [km/h]"},
+      {"phase.slip_angle_deg", "alpha for this phase [deg]"},
+      {"phase.slip_ratio", "kappa for this phase [-]"},
+      {"phase.camber_deg", "gamma for this phase [deg]"},
+  };
+  const std::string full = std::string(section) + "." + std::string(key);
+  const auto it = kDocs.find(full);
+  return it == kDocs.end() ? std::string_view{} : it->second;
+}
 
 /// Reading direction: takes values out of a TOML table, checks and converts them, and
 /// remembers which keys were used so that unknown keys are reported.
@@ -82,7 +366,9 @@ class Reader {
     return n;
   }
 
-  double ToNumber(const toml::node& n, std::string_view key, Check c) {
+  /// The SI value of number node `n`: converted by `u` first, then checked by `c` (finite
+  /// after conversion, then the range; io/value_check.h).
+  double ToSi(const toml::node& n, std::string_view key, Unit u, Check c) {
     double v = 0.0;
     if (auto f = n.as_floating_point()) {
       v = f->get();
@@ -92,28 +378,39 @@ class Reader {
       throw InputError(file_, LineOf(n), Key(key),
                        fmt::format("expected {}, got a {}", CheckText(c), TypeName(n)));
     }
-    if (!Passes(c, v)) {
-      throw InputError(file_, LineOf(n), Key(key),
-                       fmt::format("expected {}, got {}", CheckText(c), v));
+    const double si = u.scale * v + u.offset;
+    if (const std::string what = CheckFailure(c, v, si); !what.empty()) {
+      throw InputError(file_, LineOf(n), Key(key), what);
     }
-    return v;
+    return si;
   }
 
   void Num(std::string_view key, double& v, Unit u, Check c, Need need = Need::kOptional) {
     const toml::node* n = Find(key, need, CheckText(c));
     if (n == nullptr) return;
-    v = u.scale * ToNumber(*n, key, c) + u.offset;
+    v = ToSi(*n, key, u, c);
   }
   /// A number that may be absent (stays NaN).
   void MaybeNum(std::string_view key, double& v, Unit u, Check c) { Num(key, v, u, c); }
 
-  void Int(std::string_view key, int& v, int min_value, Need need = Need::kOptional) {
-    const std::string expected = fmt::format("an integer >= {}", min_value);
+  /// An integer count in [min_value, max_value]: a float (2.5, or 2.0) is refused, and so is
+  /// a value outside the bounds (no silent truncation to int). Each count key states its bound.
+  void Int(std::string_view key, int& v, int min_value, int max_value,
+           Need need = Need::kOptional) {
+    const std::string expected = fmt::format("an integer in [{}, {}]", min_value, max_value);
     const toml::node* n = Find(key, need, expected);
     if (n == nullptr) return;
     auto i = n->as_integer();
-    if (!i || i->get() < min_value || i->get() > 100000000) {
-      throw InputError(file_, LineOf(*n), Key(key), "expected " + expected);
+    if (!i) {
+      throw InputError(file_, LineOf(*n), Key(key),
+                       fmt::format("expected {}, got {}", expected,
+                                   n->is_floating_point()
+                                       ? fmt::format("{} (not an integer)", *n->value<double>())
+                                       : "a " + TypeName(*n)));
+    }
+    if (i->get() < min_value || i->get() > max_value) {
+      throw InputError(file_, LineOf(*n), Key(key),
+                       fmt::format("expected {}, got {}", expected, i->get()));
     }
     v = static_cast<int>(i->get());
   }
@@ -172,7 +469,7 @@ class Reader {
     }
     v.clear();
     for (std::size_t i = 0; i < arr->size(); ++i) {
-      v.push_back(u.scale * ToNumber(*arr->get(i), fmt::format("{}[{}]", key, i), c) + u.offset);
+      v.push_back(ToSi(*arr->get(i), fmt::format("{}[{}]", key, i), u, c));
     }
   }
 
@@ -191,13 +488,28 @@ class Reader {
   std::set<std::string> used_;
 };
 
-/// Writing direction: the same calls emit `key = value` lines in file units.
+/// Writing direction: the same calls emit `key = value` lines in file units; a key that the
+/// scenario's rig and models do not use (UnusedReason) is left out, and each key written is
+/// preceded by its description, unit and source note (KeyDoc).
 class Writer {
  public:
   static constexpr bool kReading = false;
 
-  void Enter(std::string_view header) { out_ += fmt::format("\n[{}]\n", header); }
+  explicit Writer(const Scenario& s) : s_(s) {}
+
+  void Enter(std::string_view header) {
+    out_ += fmt::format("\n[{}]\n", header);
+    section_ = std::string(header);
+  }
+  /// The [[phase]] entries: their keys are checked as "phase.KEY".
+  void EnterPhase() {
+    out_ += "\n[[phase]]\n";
+    section_ = "phase";
+  }
   void Leave(std::string_view = {}) {}
+  [[noreturn]] void Fail(std::string_view, const std::string&) const {
+    throw std::logic_error("Writer::Fail");  // the field lists call Fail only when reading
+  }
 
   static std::string Number(double v) {
     if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) {
@@ -212,23 +524,34 @@ class Writer {
   }
 
   void Num(std::string_view key, const double& v, Unit u, Check, Need = Need::kOptional) {
+    if (!Begin(key)) return;
     out_ += fmt::format("{} = {}\n", key, Number((v - u.offset) / u.scale));
   }
   void MaybeNum(std::string_view key, const double& v, Unit u, Check c) {
     if (!std::isnan(v)) Num(key, v, u, c);
   }
-  void Int(std::string_view key, const int& v, int, Need = Need::kOptional) {
+  void Int(std::string_view key, const int& v, int, int, Need = Need::kOptional) {
+    if (!Begin(key)) return;
     out_ += fmt::format("{} = {}\n", key, v);
   }
   void Flag(std::string_view key, const bool& v) {
+    if (!Begin(key)) return;
     out_ += fmt::format("{} = {}\n", key, v ? "true" : "false");
   }
   void Str(std::string_view key, const std::string& v, Need = Need::kOptional) {
+    if (!Begin(key)) return;
+    if (section_ == "output" && key == "directory") {
+      // Left unset: an edited copy of the dump must not write into the original's results.
+      out_ += fmt::format("# {} = {}  (unset: the default is results/<scenario name>)\n", key,
+                          Quote(v));
+      return;
+    }
     out_ += fmt::format("{} = {}\n", key, Quote(v));
   }
   template <class E>
   void Enum(std::string_view key, const E& v,
             std::initializer_list<std::pair<const char*, E>> options, Need = Need::kOptional) {
+    if (!Begin(key)) return;
     for (const auto& [name, e] : options) {
       if (e == v) {
         out_ += fmt::format("{} = \"{}\"\n", key, name);
@@ -238,22 +561,52 @@ class Writer {
   }
   void NumList(std::string_view key, const std::vector<double>& v, Unit u, Check,
                Need = Need::kOptional) {
+    if (!Begin(key)) return;
     std::string items;
     for (double x : v) items += (items.empty() ? "" : ", ") + Number((x - u.offset) / u.scale);
     out_ += fmt::format("{} = [{}]\n", key, items);
   }
   void Raw(const std::string& s) { out_ += s; }
   std::string& text() { return out_; }
+  /// The comment line(s) of `key` in the current section (written before a raw key).
+  void Doc(std::string_view key) {
+    const std::string_view doc = KeyDoc(section_, key);
+    if (!doc.empty()) out_ += fmt::format("# {}\n", doc);
+  }
 
  private:
+  /// False when the key is not used by the scenario (left out); else writes its comment.
+  bool Begin(std::string_view key) {
+    if (!UnusedReason(s_, section_, key).empty()) return false;
+    Doc(key);
+    return true;
+  }
+
+  const Scenario& s_;
+  std::string section_;
   std::string out_;
 };
 
 // ---- the field lists: one per section, used by both directions -------------------------
 
+/// Upper bound of the grid counts (contact_patch.num_elements, tire.num_strips,
+/// wear.num_sectors, road.num_waves): 1e9 keeps every count and product of two in 64-bit
+/// range; the real limit on their product is the memory bound [simulation] max_memory_mb,
+/// checked before allocating (sim/run_budget.h).
+constexpr int kMaxGridCount = 1000000000;
+/// rig.driven_wheels: the wheels sharing the drum's road-load demand; a vehicle on a drum has
+/// a few driven wheels, 100 is far beyond any.
+constexpr int kMaxDrivenWheels = 100;
+/// profile.NAME.repeat: the number of the profile's repetitions; the total of integration
+/// steps is bounded separately by [simulation] max_steps.
+constexpr int kMaxProfileRepeat = 1000000;
+
 template <class A, class S>
 void ScenarioFields(A& a, S& s) {
   a.Str("name", s.name, Need::kRequired);
+  if constexpr (A::kReading) {
+    if (const std::string what = NameProblemOf(s.name); !what.empty()) a.Fail("name", what);
+  }
   a.Str("description", s.description);
 }
 
@@ -277,7 +630,7 @@ void TireFields(A& a, C& c) {
   a.Num("crown_drop_mm", t.crown_drop, kMm, Check::kNonNegative);
   a.Num("crown_exponent", t.crown_exponent, kOne, Check::kPositive);
   a.Num("load_share_exponent", t.load_share_exponent, kOne, Check::kNonNegative);
-  a.Int("num_strips", t.num_strips, 1);
+  a.Int("num_strips", t.num_strips, 1, kMaxGridCount);
   a.Num("pressure_kpa", c.inflation_pressure, kKpa, Check::kPositive, Need::kRequired);
   a.Flag("gas_law", c.gas_law);
   a.Num("rolling_resistance_coefficient", c.rrc_0, kOne, Check::kNonNegative);
@@ -290,7 +643,7 @@ void TireFields(A& a, C& c) {
 
 template <class A, class C>
 void PatchFields(A& a, C& c) {
-  a.Int("num_elements", c.patch.num_elements, 2);
+  a.Int("num_elements", c.patch.num_elements, 2, kMaxGridCount);
   a.Flag("micro_slip", c.patch.micro_slip);
   a.Num("carcass_stiffness_mpa_per_m", c.carcass_stiffness, kMpaPerM, Check::kNonNegative);
 }
@@ -309,14 +662,14 @@ void FrictionFields(A& a, F& f) {
   a.Flag("wlf_shift", f.wlf_shift);
   a.Num("wlf_c1", f.wlf_c1, kOne, Check::kAny);
   a.Num("wlf_c2_k", f.wlf_c2, kOne, Check::kPositive);
-  a.Num("glass_temperature_c", f.glass_temperature, kCelsius, Check::kAny);
+  a.Num("glass_temperature_c", f.glass_temperature, kCelsius, Check::kTemperature);
   a.Num("pressure_exponent", f.pressure_exponent, kOne, Check::kNonNegative);
   a.Num("reference_pressure_kpa", f.reference_pressure, kKpa, Check::kPositive);
 }
 
 template <class A, class C>
 void RubberFields(A& a, C& c) {
-  a.NumList("hardness_temperature_c", c.rubber.hardness_temperature, kCelsius, Check::kAny,
+  a.NumList("hardness_temperature_c", c.rubber.hardness_temperature, kCelsius, Check::kTemperature,
             Need::kRequired);
   a.NumList("hardness_shore_a", c.rubber.hardness_shore_a, kOne, Check::kPositive, Need::kRequired);
   a.Enum("interpolation", c.rubber.interpolation,
@@ -328,9 +681,9 @@ void ThermalFields(A& a, C& c) {
   auto& t = c.thermal;
   a.Enum("model", c.temperature_from_trace, {{"lumped", false}, {"trace", true}});
   a.Str("trace_file", c.temperature_trace_file);
-  a.Num("initial_temperature_c", c.initial_temperature, kCelsius, Check::kAny);
-  a.Num("ambient_temperature_c", c.ambient_temperature, kCelsius, Check::kAny);
-  a.Num("road_temperature_c", c.road_temperature, kCelsius, Check::kAny);
+  a.Num("initial_temperature_c", c.initial_temperature, kCelsius, Check::kTemperature);
+  a.Num("ambient_temperature_c", c.ambient_temperature, kCelsius, Check::kTemperature);
+  a.Num("road_temperature_c", c.road_temperature, kCelsius, Check::kTemperature);
   const Need need = c.temperature_from_trace ? Need::kOptional : Need::kRequired;
   a.Num("surface_heat_capacity_j_per_k", t.surface_heat_capacity, kOne, Check::kPositive, need);
   a.Num("bulk_heat_capacity_j_per_k", t.bulk_heat_capacity, kOne, Check::kPositive, need);
@@ -367,7 +720,7 @@ void WearFields(A& a, C& c) {
          {{"auto", sim::PatchWearModel::kAuto},
           {"elements", sim::PatchWearModel::kElements},
           {"whole_patch", sim::PatchWearModel::kWholePatch}});
-  a.Int("num_sectors", c.num_sectors, 1);
+  a.Int("num_sectors", c.num_sectors, 1, kMaxGridCount);
   a.Num("step_depth_mm", c.step_depth, kMm, Check::kPositive);
   a.Num("step_distance_km", c.step_distance, kKm, Check::kNonNegative);
   a.Num("min_tread_depth_mm", c.min_tread_depth, kMm, Check::kNonNegative);
@@ -386,7 +739,7 @@ void RigFields(A& a, R& r) {
   a.Num("drum_diameter_mm", diameter, kMm, Check::kPositive);
   if constexpr (A::kReading) r.drum.drum_radius = 0.5 * diameter;
   a.Num("equivalent_mass_kg", r.drum.equivalent_mass, kOne, Check::kNonNegative);
-  a.Int("driven_wheels", r.drum.driven_wheels, 1);
+  a.Int("driven_wheels", r.drum.driven_wheels, 1, kMaxDrivenWheels);
   a.Num("road_load_n", r.drum.road_load_f0, kOne, Check::kNonNegative);
   a.Num("road_load_n_per_ms", r.drum.road_load_f1, kOne, Check::kNonNegative);
   a.Num("road_load_n_per_ms2", r.drum.road_load_f2, kOne, Check::kNonNegative);
@@ -396,9 +749,9 @@ void RigFields(A& a, R& r) {
   if (A::kReading || !vehicle) {
     a.Num("load_n", r.load, kOne, Check::kPositive, vehicle ? Need::kOptional : Need::kRequired);
   }
-  a.Num("camber_deg", r.camber, kDeg, Check::kAny);
-  a.Num("slip_angle_deg", r.slip_angle, kDeg, Check::kAny);
-  a.Num("slip_ratio", r.slip_ratio, kOne, Check::kAny);
+  a.Num("camber_deg", r.camber, kDeg, Check::kCamber);
+  a.Num("slip_angle_deg", r.slip_angle, kDeg, Check::kSlipAngle);
+  a.Num("slip_ratio", r.slip_ratio, kOne, Check::kSlipRatio);
   a.Num("speed_kmh", r.speed, kKmh, Check::kNonNegative);
 }
 
@@ -426,8 +779,8 @@ void AxleFields(A& a, X& x) {
   a.Num("rebound_stop_stiffness_n_per_mm", p.rebound_stop_stiffness, kNPerMm, Check::kNonNegative);
   a.Num("anti_roll_stiffness_n_per_mm", p.anti_roll_stiffness, kNPerMm, Check::kNonNegative);
   a.Num("tire_damping_n_s_per_m", p.tire_damping, kOne, Check::kNonNegative);
-  a.Num("toe_arcmin", p.toe0, kArcmin, Check::kAny);
-  a.Num("camber_arcmin", p.camber0, kArcmin, Check::kAny);
+  a.Num("toe_arcmin", p.toe0, kArcmin, Check::kSlipAngle);
+  a.Num("camber_arcmin", p.camber0, kArcmin, Check::kCamber);
   a.NumList("kinematics_travel_mm", p.kinematics_travel, kMm, Check::kAny);
   a.NumList("toe_change_arcmin", p.toe_change, kArcmin, Check::kAny);
   a.NumList("camber_change_arcmin", p.camber_change, kArcmin, Check::kAny);
@@ -451,7 +804,7 @@ void MultiAxleFields(A& a, M& m) {
          {{"nonlinear", vehicle::MultiAxleModel::kNonlinear},
           {"linear", vehicle::MultiAxleModel::kLinear}});
   a.Flag("compare_linear", m.compare_linear);
-  a.MaybeNum("initial_toe_deg", m.initial_toe, kDeg, Check::kAny);
+  a.MaybeNum("initial_toe_deg", m.initial_toe, kDeg, Check::kSlipAngle);
   a.Num("target_distance_km", m.target_distance, kKm, Check::kPositive);
 }
 
@@ -476,11 +829,11 @@ void RoadFields(A& a, R& r) {
          {{"flat", RoadType::kFlat}, {"iso8608", RoadType::kIso8608}, {"csv", RoadType::kCsv}});
   a.Enum("class", r.road_class,
          {{"A", 0}, {"B", 1}, {"C", 2}, {"D", 3}, {"E", 4}, {"F", 5}, {"G", 6}, {"H", 7}});
-  a.Int("seed", r.seed, 0);
+  a.Int("seed", r.seed, 0, std::numeric_limits<int>::max());
   a.Num("length_m", r.length, kOne, Check::kPositive);
   a.Num("step_mm", r.step, kMm, Check::kPositive);
   a.Num("coherence", r.coherence, kOne, Check::kFraction);
-  a.Int("num_waves", r.num_waves, 0);
+  a.Int("num_waves", r.num_waves, 0, kMaxGridCount);
   a.Str("file", r.file);
 }
 
@@ -490,12 +843,15 @@ void SimulationFields(A& a, S& s) {
   a.Num("rest_time_step_s", s.rest_time_step, kOne, Check::kPositive);
   a.Num("slip_force_tolerance_n", s.slip_force_tolerance, kOne, Check::kPositive);
   a.Num("patch_time_step_s", s.patch_time_step, kOne, Check::kNonNegative);
+  // The run's bounds, checked before anything is allocated (sim/run_budget.h).
+  a.Num("max_memory_mb", s.max_memory_mb, kOne, Check::kPositive);
+  a.Num("max_steps", s.max_steps, kOne, Check::kPositive);
 }
 
 template <class A, class O>
 void OutputFields(A& a, O& o) {
   a.Str("directory", o.directory);
-  a.Num("timeseries_rate_hz", o.timeseries_rate, kOne, Check::kPositive);
+  a.Num("timeseries_rate_hz", o.timeseries_rate, kOne, Check::kNonNegative);  // 0 = none
   a.Flag("progress", o.progress);
 }
 
@@ -509,6 +865,9 @@ void ProjectionFields(A& a, P& p) {
 template <class A, class P>
 void PhaseFields(A& a, P& p) {
   a.Str("name", p.name, Need::kRequired);
+  if constexpr (A::kReading) {
+    if (const std::string what = NameProblemOf(p.name); !what.empty()) a.Fail("name", what);
+  }
   a.Flag("rest", p.rest);
   a.Flag("report", p.report);
   a.Num("duration_s", p.duration, kOne, Check::kNonNegative);
@@ -517,9 +876,9 @@ void PhaseFields(A& a, P& p) {
   a.Num("distance_km", p.distance, kKm, Check::kNonNegative);
   a.MaybeNum("load_n", p.load, kOne, Check::kPositive);
   a.MaybeNum("speed_kmh", p.speed, kKmh, Check::kNonNegative);
-  a.MaybeNum("slip_angle_deg", p.slip_angle, kDeg, Check::kAny);
-  a.MaybeNum("slip_ratio", p.slip_ratio, kOne, Check::kAny);
-  a.MaybeNum("camber_deg", p.camber, kDeg, Check::kAny);
+  a.MaybeNum("slip_angle_deg", p.slip_angle, kDeg, Check::kSlipAngle);
+  a.MaybeNum("slip_ratio", p.slip_ratio, kOne, Check::kSlipRatio);
+  a.MaybeNum("camber_deg", p.camber, kDeg, Check::kCamber);
 }
 
 constexpr std::string_view kSections =
@@ -585,7 +944,7 @@ void ReadProfiles(Reader& r, const toml::table& root, Scenario& s) {
     const Unit u{unit.scale, unit.offset};
     r.Num("initial", p.initial, u, unit.non_negative ? Check::kNonNegative : Check::kAny,
           Need::kRequired);
-    r.Int("repeat", p.repeat, 1);
+    r.Int("repeat", p.repeat, 1, kMaxProfileRepeat);
     r.Str("note", p.note);
     const toml::node* segs = r.Find("segments", Need::kRequired, "a list of segments");
     r.Leave();
@@ -721,6 +1080,103 @@ void ValidateModels(const Scenario& s) {
   }
 }
 
+/// A key present in the file that the scenario's rig or models do not use is an error that
+/// says why (UnusedReason): silently ignoring it would let a user believe it acts.
+void RefuseUnusedKeys(const toml::table& root, const Scenario& s) {
+  const auto check_table = [&](const toml::table& t, std::string_view section,
+                               const std::string& path) {
+    for (const auto& [k, v] : t) {
+      const std::string why = UnusedReason(s, section, k.str());
+      if (!why.empty()) {
+        throw InputError(s.source, LineOf(v), path + "." + std::string(k.str()), why);
+      }
+    }
+  };
+  if (const toml::node* road = root.get("road"); road != nullptr && road->as_table()) {
+    // The whole section, when the rig runs on no road.
+    const std::string why = UnusedReason(s, "road", "type");
+    if (!why.empty()) throw InputError(s.source, LineOf(*road), "road", why);
+  }
+  for (std::string_view section : {"rig", "road", "friction", "thermal", "wear", "projection"}) {
+    if (const toml::table* t = root.get_as<toml::table>(section)) {
+      check_table(*t, section, std::string(section));
+    }
+  }
+  if (const toml::array* phases = root.get_as<toml::array>("phase")) {
+    for (std::size_t i = 0; i < phases->size(); ++i) {
+      if (const toml::table* t = phases->get(i)->as_table()) {
+        check_table(*t, "phase", fmt::format("phase[{}]", i));
+      }
+    }
+  }
+}
+
+/// Depths within the tread: the end-of-life depth below the new tread, one wear step and one
+/// projection update no deeper than the tread.
+void CheckDepths(const toml::table& root, const Scenario& s) {
+  const double tread = s.corner.structure.tread_depth;
+  const auto line = [&](std::string_view section, std::string_view key) {
+    const toml::table* t = root.get_as<toml::table>(section);
+    const toml::node* n = t ? t->get(key) : nullptr;
+    return n ? LineOf(*n) : (t ? LineOf(*t) : 0);
+  };
+  const auto fail = [&](std::string_view section, std::string_view key, double v_mm,
+                        const char* relation) {
+    throw InputError(s.source, line(section, key), fmt::format("{}.{}", section, key),
+                     fmt::format("expected {} tire.tread_depth_mm = {} mm, got {} mm", relation,
+                                 tread * 1e3, v_mm));
+  };
+  if (s.corner.min_tread_depth >= tread) {
+    fail("wear", "min_tread_depth_mm", s.corner.min_tread_depth * 1e3, "a depth below");
+  }
+  if (s.corner.step_depth > tread) {
+    fail("wear", "step_depth_mm", s.corner.step_depth * 1e3, "a depth at most");
+  }
+  if (s.projection.target_distance > 0 && s.projection.max_update_depth > tread) {
+    fail("projection", "max_update_depth_mm", s.projection.max_update_depth * 1e3,
+         "a depth at most");
+  }
+}
+
+/// Refuses a run that would need more memory or steps than [simulation] max_memory_mb and
+/// max_steps allow (sim/run_budget.h), naming the key that drives the size.
+void CheckRunBudget(const toml::table& root, const Scenario& s) {
+  const sim::RunBudget b = sim::EstimateRunBudget(s);
+  const auto line = [&](const std::string& dotted) {
+    const std::size_t dot = dotted.find('.');
+    const toml::table* t = root.get_as<toml::table>(dotted.substr(0, dot));
+    const toml::node* n = t ? t->get(dotted.substr(dot + 1)) : nullptr;
+    return n ? LineOf(*n) : (t ? LineOf(*t) : 0);
+  };
+  const double limit_bytes = s.simulation.max_memory_mb * 1024.0 * 1024.0;
+  if (b.bytes > limit_bytes) {
+    std::string key = "contact_patch.num_elements";
+    if (b.timeseries_bytes >= b.patch_bytes && b.timeseries_bytes >= b.road_bytes) {
+      key = "output.timeseries_rate_hz";
+    } else if (b.road_bytes >= b.patch_bytes) {
+      key = "road.step_mm";
+    } else if (s.corner.structure.num_strips >
+               std::max(s.corner.patch.num_elements, s.corner.num_sectors)) {
+      key = "tire.num_strips";  // it multiplies both grids
+    } else if (s.corner.num_sectors > s.corner.patch.num_elements) {
+      key = "wear.num_sectors";
+    }
+    throw InputError(
+        s.source, line(key), key,
+        fmt::format("the run needs about {:.1f} GB (an estimate of its state and records), above "
+                    "simulation.max_memory_mb = {}",
+                    b.bytes / 1e9, s.simulation.max_memory_mb));
+  }
+  if (b.steps > s.simulation.max_steps) {
+    const std::string key = b.rolling_steps >= b.rest_steps ? "simulation.time_step_s"
+                                                            : "simulation.rest_time_step_s";
+    throw InputError(s.source, line(key), key,
+                     fmt::format("the run needs about {:.3g} integration steps, above "
+                                 "simulation.max_steps = {:.3g}",
+                                 b.steps, s.simulation.max_steps));
+  }
+}
+
 /// Reads every file the scenario names, once, into the scenario (the simulation opens none).
 void LoadFiles(Scenario& s) {
   for (auto& p : s.phases) {
@@ -805,8 +1261,11 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   s.rig.road.file = ResolvePath(base_dir, s.rig.road.file);
   s.rig.multi_axle.file = ResolvePath(base_dir, s.rig.multi_axle.file);
   if (s.output.directory.empty()) s.output.directory = "results/" + s.name;
+  RefuseUnusedKeys(root, s);
+  CheckDepths(root, s);
   ValidateModels(s);
   LoadFiles(s);
+  CheckRunBudget(root, s);
   return s;
 }
 
@@ -817,10 +1276,12 @@ Scenario ReadScenarioFile(const std::string& path) {
 
 std::string WriteScenario(const Scenario& s_in) {
   Scenario s = s_in;  // the field lists take non-const references
-  Writer w;
+  Writer w(s);
   w.Raw(
-      "# Fully resolved tirewear scenario: every default filled in. SI values converted\n"
-      "# back to the units named in each key.\n");
+      "# Fully resolved tirewear scenario: every default filled in, only the keys that the\n"
+      "# scenario's rig and models use, each after a comment with its description and unit.\n"
+      "# SI values converted back to the units named in each key. The output directory is\n"
+      "# left unset (commented out).\n");
   w.Enter("scenario");
   ScenarioFields(w, s);
   w.Enter("tire");
@@ -849,8 +1310,10 @@ std::string WriteScenario(const Scenario& s_in) {
     w.Enter("vehicle");
     MultiAxleFields(w, s.rig.multi_axle);
   }
-  w.Enter("road");
-  RoadFields(w, s.rig.road);
+  if (s.rig.type == RigType::kRearAxle) {  // only the rear axle runs on a road
+    w.Enter("road");
+    RoadFields(w, s.rig.road);
+  }
   w.Enter("simulation");
   SimulationFields(w, s.simulation);
   w.Enter("output");
@@ -863,7 +1326,7 @@ std::string WriteScenario(const Scenario& s_in) {
     const Unit u{unit.scale, unit.offset};
     w.Str("channel", p.channel);
     w.Num("initial", p.initial, u, Check::kAny);
-    w.Int("repeat", p.repeat, 1);
+    w.Int("repeat", p.repeat, 1, kMaxProfileRepeat);
     w.Str("note", p.note);
     std::string segs = "segments = [\n";
     for (const auto& seg : p.segments) {
@@ -878,7 +1341,7 @@ std::string WriteScenario(const Scenario& s_in) {
     w.Raw(segs + "]\n");
   }
   for (auto& p : s.phases) {
-    w.Raw("\n[[phase]]\n");
+    w.EnterPhase();
     PhaseFields(w, p);
   }
   return w.text();

@@ -205,6 +205,18 @@ void CheckKeyIsKnown(const toml::table& base, const Entry& e, const std::vector<
       throw InputError(source, e.line, e.key,
                        "unknown key (the scenario has no such key; swept in [sweep.values])");
     }
+    // A key that the scenario's rig or models do not use (or its whole section): sweeping it
+    // would give identical cases.
+    const std::string section = reader_key.substr(0, reader_key.find_first_of(".["));
+    for (const std::string& k : {reader_key, section}) {
+      const std::string marker = "key '" + k + "': not used";
+      const std::size_t at = msg.find(marker);
+      if (at != std::string::npos) {
+        throw InputError(source, e.line, e.key,
+                         msg.substr(at + marker.size() - std::string("not used").size()) +
+                             "; swept in [sweep.values]");
+      }
+    }
   }
 }
 
@@ -513,6 +525,34 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
 
 SweepSpec ReadSweepFile(const std::string& path) {
   return ParseSweep(ReadScenarioText(path), path);
+}
+
+sim::Scenario ReadRunnableScenario(const std::string& path) {
+  const std::string text = ReadScenarioText(path);
+  const toml::table root = ParseToml(text, path);
+  const toml::table* sweep = root.get_as<toml::table>("sweep");
+  const toml::node* base = sweep ? sweep->get("base") : nullptr;
+  if (base == nullptr) return ReadScenarioFile(path);  // a scenario (its [sweep] is ignored)
+  const auto* name = base->as_string();
+  if (name == nullptr) {
+    throw InputError(path, LineOf(*base), "sweep.base", "expected a scenario file name");
+  }
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string file = (dir / name->get()).lexically_normal().string();
+  if (root.size() == 1) return ReadScenarioFile(file);  // only [sweep]: its base case
+  // Sections beside [sweep] lay over the base key by key, as ParseSweep builds the cases.
+  toml::table merged = ParseToml(ReadScenarioText(file), file);
+  for (const auto& [k, v] : root) {
+    if (k.str() == "sweep") continue;
+    auto* into = merged.get_as<toml::table>(k.str());
+    const auto* from = v.as_table();
+    if (into != nullptr && from != nullptr) {
+      for (const auto& [kk, vv] : *from) into->insert_or_assign(kk, vv);
+    } else {
+      merged.insert_or_assign(k, v);
+    }
+  }
+  return ParseScenario(Serialize(merged), path, dir.string());
 }
 
 }  // namespace tirewear::io

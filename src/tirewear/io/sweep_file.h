@@ -39,6 +39,8 @@
 #include <utility>
 #include <vector>
 
+#include "tirewear/sim/scenario.h"
+
 namespace tirewear::io {
 
 inline constexpr int kMaxSweepCases = 100000;
@@ -89,5 +91,11 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source);
 
 /// Reads a scenario file with a [sweep] table. Throws InputError.
 SweepSpec ReadSweepFile(const std::string& path);
+
+/// The scenario `tirewear run` runs for file `path`: for a sweep file whose [sweep] names a
+/// `base`, the base scenario (with the file's other sections laid over it, as the cases are
+/// built; relative paths resolve against the sweep file's folder); for a scenario, with or
+/// without a [sweep] table, the scenario itself. Throws InputError.
+sim::Scenario ReadRunnableScenario(const std::string& path);
 
 }  // namespace tirewear::io

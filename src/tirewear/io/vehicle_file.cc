@@ -116,9 +116,10 @@ class TableReader {
       throw InputError(file_, LineOf(n), k,
                        fmt::format("expected {}, got a {}", CheckText(c), TypeName(n)));
     }
+    // Converted first, then checked: finite in SI, then the range (io/value_check.h).
     const double si = ToSi(v, u);
-    if (!Passes(c, si)) {
-      throw InputError(file_, LineOf(n), k, fmt::format("expected {}, got {}", CheckText(c), v));
+    if (const std::string what = CheckFailure(c, v, si); !what.empty()) {
+      throw InputError(file_, LineOf(n), k, what);
     }
     return si;
   }

@@ -176,6 +176,10 @@ struct SimulationConfig {
   /// made before allocating and a scenario beyond it is refused naming this key
   /// ([simulation] max_memory_mb).
   double max_memory_mb = 4096.0;
+  /// Bound on the integration steps of a run (rolling and rest, sim/run_budget.h), checked
+  /// before it starts ([simulation] max_steps). 1e10 admits a 40,000 km projection and a 20 km
+  /// road at the default time steps, and refuses time_step_s = 1e-12 (6e13 steps a minute).
+  double max_steps = 1e10;
 };
 
 struct OutputConfig {

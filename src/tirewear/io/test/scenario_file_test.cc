@@ -148,7 +148,7 @@ TEST(ScenarioFile, WrongTypeIsRefused) {
 
 TEST(ScenarioFile, NanIsRefused) {
   const std::string text = Replace(kMinimal, "load_n = 4000.0", "load_n = nan");
-  EXPECT_THAT(ErrorOf(text), HasSubstr("key 'rig.load_n': expected a positive number, got nan"));
+  EXPECT_THAT(ErrorOf(text), HasSubstr("key 'rig.load_n': expected a finite positive number, got nan"));
 }
 
 TEST(ScenarioFile, UnknownEnumListsTheChoices) {

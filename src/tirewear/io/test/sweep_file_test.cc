@@ -172,22 +172,23 @@ TEST(SweepFile, DottedKeysPhaseIndicesStringsAndBooleans) {
 [sweep.values]
 rig.load_n = [3000.0]
 "phase[1].duration_s" = [30.0, 90.0]
-"wear.law" = ["energy", "archard"]
+"rubber.interpolation" = ["pchip", "linear"]
 "contact_patch.micro_slip" = [true]
 )";
   const SweepSpec spec = ParseSweep(text, "s.toml");
-  EXPECT_THAT(spec.keys, ElementsAre("rig.load_n", "phase[1].duration_s", "wear.law",
+  EXPECT_THAT(spec.keys, ElementsAre("rig.load_n", "phase[1].duration_s", "rubber.interpolation",
                                      "contact_patch.micro_slip"));
   ASSERT_EQ(spec.cases.size(), 4u);  // 1 x 2 x 2 x 1
   const Scenario s = CaseScenario(spec, 3);
   EXPECT_DOUBLE_EQ(s.rig.load, 3000.0);
   EXPECT_DOUBLE_EQ(s.phases[1].duration, 90.0);
   EXPECT_DOUBLE_EQ(s.phases[0].duration, 10.0);
-  EXPECT_EQ(s.corner.wear_law.kind, wear::WearLawKind::kArchard);
+  EXPECT_EQ(s.corner.rubber.interpolation, common::Interpolation::kLinear);
   EXPECT_TRUE(s.corner.patch.micro_slip);
   EXPECT_THAT(spec.cases[3].values,
               ElementsAre(Pair("rig.load_n", "3000"), Pair("phase[1].duration_s", "90"),
-                          Pair("wear.law", "archard"), Pair("contact_patch.micro_slip", "true")));
+                          Pair("rubber.interpolation", "linear"),
+                          Pair("contact_patch.micro_slip", "true")));
 }
 
 TEST(SweepFile, ARunIgnoresTheSweepTable) {

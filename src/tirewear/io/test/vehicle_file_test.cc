@@ -441,7 +441,7 @@ TEST(VehicleFileErrors, NegativeMassIsRejected) {
   EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = -10000.0")),
             "tiny.toml:2: key 'vehicle.mass_kg': expected a positive number, got -10000");
   EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = nan")),
-            "tiny.toml:2: key 'vehicle.mass_kg': expected a positive number, got nan");
+            "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got nan");
 }
 
 TEST(VehicleFileErrors, ToeInDegreesAndArcminutesIsAmbiguous) {
