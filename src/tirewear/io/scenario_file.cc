@@ -1123,7 +1123,7 @@ void CheckDepths(const toml::table& root, const Scenario& s) {
   const auto fail = [&](std::string_view section, std::string_view key, double v_mm,
                         const char* relation) {
     throw InputError(s.source, line(section, key), fmt::format("{}.{}", section, key),
-                     fmt::format("expected {} tire.tread_depth_mm = {} mm, got {} mm", relation,
+                     fmt::format("expected {} tire.tread_depth_mm = {:.6g} mm, got {:.6g} mm", relation,
                                  tread * 1e3, v_mm));
   };
   if (s.corner.min_tread_depth >= tread) {
