@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -361,6 +362,86 @@ TEST(SweepFile, BaseScenarioIsSweptWithTheFilesOwnSectionsLaidOver) {
   EXPECT_NEAR(c0.rig.axle.params.toe0, -20.0 / 60.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(c0.rig.axle.params.camber0, series.rig.axle.params.camber0);
   EXPECT_EQ(c0.name, "rear_axle_toe_sweep_case000");
+}
+
+
+// ---- issue 8 ----
+
+TEST(SweepFileInputs, ASweepOverAKeyTheRigDoesNotUseIsRefused) {
+  // kBase is a flat track: it has no drum, so sweeping its diameter would give equal cases.
+  const std::string text = kBase + R"(
+[sweep]
+[sweep.values]
+"rig.drum_diameter_mm" = [400.0, 500.0]
+)";
+  EXPECT_EQ(ErrorOf(text),
+            "s.toml:" + std::to_string(LineWith(text, "\"rig.drum_diameter_mm\"")) +
+                ": key 'rig.drum_diameter_mm': not used by rig.type = \"flat_track\" (only the "
+                "drum rig has a drum and its road-load demand); swept in [sweep.values]");
+}
+
+TEST(SweepFileInputs, ASweepOverAnUnusedSectionIsRefused) {
+  const std::string text = kBase + R"(
+[road]
+type = "iso8608"
+
+[sweep]
+[sweep.values]
+"road.length_m" = [100.0, 200.0]
+)";
+  EXPECT_EQ(ErrorOf(text), "s.toml:" + std::to_string(LineWith(text, "\"road.length_m\"")) +
+                               ": key 'road.length_m': not used by rig.type = \"flat_track\" "
+                               "(only the rear axle runs on a [road]); swept in [sweep.values]");
+}
+
+TEST(SweepFileInputs, ShippedSweepsStillBuildTheirCases) {
+  for (const char* f : {"crane_toe_sweep.toml", "r25b_load_sweep.toml",
+                        "rear_axle_camber_sweep.toml", "rear_axle_gradient_sweep.toml",
+                        "rear_axle_toe_sweep.toml"}) {
+    const std::string path = std::string(TIREWEAR_SOURCE_DIR "/scenarios/") + f;
+    EXPECT_NO_THROW(ReadSweepFile(path)) << f;
+  }
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfASweepWithBaseIsTheBaseCase) {
+  // r25b_load_sweep.toml: base = "r25b_drum.toml", its own name and a single phase WT1 laid
+  // over the base (the file's comment); the load stays the base's 978.6 N.
+  const Scenario s = ReadRunnableScenario(TIREWEAR_SOURCE_DIR "/scenarios/r25b_load_sweep.toml");
+  EXPECT_EQ(s.name, "r25b_load_sweep");
+  ASSERT_EQ(s.phases.size(), 1u);
+  EXPECT_EQ(s.phases[0].name, "WT1");
+  EXPECT_NEAR(s.rig.load, 978.6, 1e-12);
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfAFileWithOnlyASweepIsItsBase) {
+  const std::string dir = ::testing::TempDir();
+  const std::string base = dir + "/tw_runnable_base.toml";
+  const std::string sweep = dir + "/tw_runnable_sweep.toml";
+  {
+    std::FILE* f = std::fopen(base.c_str(), "wb");
+    std::fputs(kBase.c_str(), f);
+    std::fclose(f);
+    f = std::fopen(sweep.c_str(), "wb");
+    std::fputs("[sweep]\nbase = \"tw_runnable_base.toml\"\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n", f);
+    std::fclose(f);
+  }
+  const Scenario s = ReadRunnableScenario(sweep);
+  EXPECT_EQ(s.name, "mini");
+  EXPECT_DOUBLE_EQ(s.rig.load, 4000.0);
+  EXPECT_EQ(WriteScenario(s), WriteScenario(ReadScenarioFile(base)));
+  std::remove(base.c_str());
+  std::remove(sweep.c_str());
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfAScenarioWithASweepIsTheScenario) {
+  const std::string path = ::testing::TempDir() + "/tw_runnable_self.toml";
+  const std::string text = kBase + "\n[sweep]\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  const Scenario s = ReadRunnableScenario(path);
+  EXPECT_DOUBLE_EQ(s.rig.load, 4000.0);
+  std::remove(path.c_str());
 }
 
 }  // namespace

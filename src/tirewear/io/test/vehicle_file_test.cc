@@ -444,6 +444,12 @@ TEST(VehicleFileErrors, NegativeMassIsRejected) {
             "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got nan");
 }
 
+TEST(VehicleFileErrors, InfinityIsRefusedAfterConversion) {
+  // Issue 8: every value finite after its conversion to SI (io/value_check.h).
+  EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = inf")),
+            "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got inf");
+}
+
 TEST(VehicleFileErrors, ToeInDegreesAndArcminutesIsAmbiguous) {
   EXPECT_EQ(ErrorOf(Replace(kTiny, "x_mm = 2000.0\n",
                             "x_mm = 2000.0\ntoe_deg = 0.1\ntoe_arcmin = 6.0\n")),
