@@ -1,0 +1,183 @@
+// Issue 8, inputs: hostile values that the command line must refuse with exit 2 and a message
+// naming the file, the line and the key (README: exit codes), before any step runs or any
+// memory is allocated for the run.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#ifndef TIREWEAR_BINARY
+#define TIREWEAR_BINARY "tirewear"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+struct Outcome {
+  int status = 0;
+  std::string output;  // stdout and stderr together
+};
+
+// The helper of cli_test.cc, copied (not shared) to keep the two files independent.
+Outcome Tirewear(const std::string& args, const std::string& cwd = "") {
+  std::string cmd = std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
+  if (!cwd.empty()) cmd = "cd '" + cwd + "' && " + cmd;
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
+  const int st = pclose(pipe);
+  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return o;
+}
+
+int LineIn(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  EXPECT_NE(pos, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+class CliInputs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("tirewear_cli_inputs_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  /// A small flat-track scenario (10 s at 36 km/h); `extra` is appended.
+  static std::string Scenario(const std::string& name, const std::string& extra = "") {
+    return R"([scenario]
+name = ")" + name + R"("
+[tire]
+unloaded_radius_mm = 300.0
+tread_width_mm = 200.0
+tread_depth_mm = 8.0
+tread_density_kg_m3 = 1150.0
+vertical_stiffness_base_n_per_mm = 250.0
+num_strips = 8
+pressure_kpa = 250.0
+[rubber]
+hardness_temperature_c = [20.0, 80.0]
+hardness_shore_a = [65.0, 60.0]
+[thermal]
+surface_heat_capacity_j_per_k = 200.0
+bulk_heat_capacity_j_per_k = 2000.0
+gas_heat_capacity_j_per_k = 1000.0
+air_conductance_w_per_k = 5.0
+surface_bulk_conductance_w_per_k = 20.0
+bulk_gas_conductance_w_per_k = 5.0
+[wear]
+law = "energy"
+energy_coefficient_mm3_per_j = 0.05
+[rig]
+type = "flat_track"
+load_n = 4000.0
+speed_kmh = 36.0
+slip_angle_deg = 2.0
+[[phase]]
+name = "p1"
+duration_s = 10.0
+)" + extra;
+  }
+  /// Runs `tirewear run` on `text` (in dir_) and expects exit 2 with "FILE:LINE: key 'KEY': ".
+  void ExpectRefused(const std::string& text, const std::string& at, const std::string& key,
+                     const std::string& what) {
+    const fs::path p = Write("s.toml", text);
+    const Outcome o = Tirewear("run " + p.string(), dir_.string());
+    EXPECT_EQ(o.status, 2) << o.output;
+    EXPECT_THAT(o.output, HasSubstr(p.string() + ":" + std::to_string(LineIn(text, at)) +
+                                    ": key '" + key + "': " + what));
+    // Nothing was written: the refusal comes before the run.
+    EXPECT_FALSE(fs::exists(dir_ / "results"));
+  }
+  fs::path dir_;
+};
+
+TEST_F(CliInputs, TinyTimeStepExitsTwoNamingTheStepKeyAndTheBound) {
+  // Issue 8: 1e-12 s overflowed the int step count and ran as one step with exit 0.
+  ExpectRefused(Scenario("c", "[simulation]\ntime_step_s = 1e-12\n"), "time_step_s",
+                "simulation.time_step_s",
+                "the run needs about 1e+13 integration steps, above simulation.max_steps = "
+                "1e+10");
+}
+
+TEST_F(CliInputs, HundredMillionElementsExitTwoNamingTheMemoryBound) {
+  // Issue 8: num_elements = 1e8 asked for 17.6 GB.
+  ExpectRefused(Scenario("c", "[contact_patch]\nnum_elements = 100000000\n"), "num_elements",
+                "contact_patch.num_elements", "the run needs about ");
+  const fs::path p = dir_ / "s.toml";
+  EXPECT_THAT(Tirewear("run " + p.string()).output,
+              HasSubstr("above simulation.max_memory_mb = 4096"));
+}
+
+TEST_F(CliInputs, DistanceThatOverflowsInSiExitsTwo) {
+  ExpectRefused(Scenario("c", "[projection]\ntarget_distance_km = 1e308\n"), "target_distance_km",
+                "projection.target_distance_km",
+                "expected a finite number >= 0, got 1e+308 (not finite after conversion to SI)");
+}
+
+TEST_F(CliInputs, SlipAngleOfEightyNineDegreesExitsTwo) {
+  std::string text = Scenario("c");
+  text.replace(text.find("slip_angle_deg = 2.0"), 20, "slip_angle_deg = 89.0");
+  ExpectRefused(text, "slip_angle_deg", "rig.slip_angle_deg",
+                "expected an angle within +-30 deg");
+}
+
+TEST_F(CliInputs, AmbientBelowAbsoluteZeroExitsTwo) {
+  std::string text = Scenario("c");
+  text.replace(text.find("[thermal]\n"), 10, "[thermal]\nambient_temperature_c = -300.0\n");
+  ExpectRefused(text, "ambient_temperature_c", "thermal.ambient_temperature_c",
+                "expected a temperature above -273.15 C (absolute zero), got -300");
+}
+
+TEST_F(CliInputs, MinimumTreadDepthAboveTheTreadExitsTwo) {
+  std::string text = Scenario("c");
+  text.replace(text.find("law = \"energy\""), 14, "law = \"energy\"\nmin_tread_depth_mm = 9.0");
+  ExpectRefused(text, "min_tread_depth_mm", "wear.min_tread_depth_mm",
+                "expected a depth below tire.tread_depth_mm = 8 mm, got 9 mm");
+}
+
+TEST_F(CliInputs, SlipRatioOnTheDrumExitsTwoAndTheDumpLeavesItOut) {
+  std::ifstream in(std::string(TIREWEAR_SOURCE_DIR) + "/scenarios/r25b_drum.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string drum = text;
+  drum.replace(drum.find("slip_angle_deg = 0.0"), 20, "slip_angle_deg = 0.0\nslip_ratio = 0.05");
+  ExpectRefused(drum, "slip_ratio", "rig.slip_ratio", "not used by rig.type = \"drum\"");
+  const Outcome dump = Tirewear(std::string("run ") + TIREWEAR_SOURCE_DIR +
+                                "/scenarios/r25b_drum.toml --dump-scenario");
+  ASSERT_EQ(dump.status, 0) << dump.output;
+  EXPECT_THAT(dump.output, Not(HasSubstr("slip_ratio =")));
+  EXPECT_THAT(dump.output, HasSubstr("# directory = 'results/r25b_drum'"));
+}
+
+TEST_F(CliInputs, ScenarioNameThatLeavesResultsExitsTwo) {
+  // Issue 8: name = "../../x" wrote outside results/.
+  ExpectRefused(Scenario("../../x"), "name =", "scenario.name",
+                "expected a name without '..' (it forms a path under results/)");
+  EXPECT_FALSE(fs::exists(dir_.parent_path().parent_path() / "x"));
+}
+
+TEST_F(CliInputs, TimeSeriesRateZeroIsAccepted) {
+  const fs::path p = Write("s.toml", Scenario("c", "[output]\ntimeseries_rate_hz = 0.0\n"));
+  const Outcome o = Tirewear("run " + p.string(), dir_.string());
+  EXPECT_EQ(o.status, 0) << o.output;
+}
+
+}  // namespace
