@@ -110,8 +110,8 @@ std::string UnusedReason(const Scenario& s, std::string_view section, std::strin
   }
   if (section == "friction") {
     const bool constant = s.corner.friction.model == tire::FrictionModel::kConstant;
-    if (constant && OneOf(key, {"mu_0", "mu_s", "mu_1", "v_m_ms", "shape_n", "wlf_shift",
-                                "wlf_c1", "wlf_c2_k", "glass_temperature_c"})) {
+    if (constant && OneOf(key, {"mu_0", "mu_s", "mu_1", "v_m_ms", "shape_n", "wlf_shift", "wlf_c1",
+                                "wlf_c2_k", "glass_temperature_c"})) {
       return "not used by friction.model = \"constant\" (mu and the pressure factor only)";
     }
     if (!constant && key == "mu") {
@@ -121,12 +121,12 @@ std::string UnusedReason(const Scenario& s, std::string_view section, std::strin
   }
   if (section == "thermal") {
     if (s.corner.temperature_from_trace &&
-        OneOf(key, {"surface_heat_capacity_j_per_k", "bulk_heat_capacity_j_per_k",
-                    "gas_heat_capacity_j_per_k", "friction_heat_fraction",
-                    "hysteresis_bulk_fraction", "air_conductance_w_per_k",
-                    "air_conductance_speed_w_per_k_per_ms08", "road_conductance_w_per_k",
-                    "surface_bulk_conductance_w_per_k", "bulk_gas_conductance_w_per_k",
-                    "gas_ambient_conductance_w_per_k"})) {
+        OneOf(key,
+              {"surface_heat_capacity_j_per_k", "bulk_heat_capacity_j_per_k",
+               "gas_heat_capacity_j_per_k", "friction_heat_fraction", "hysteresis_bulk_fraction",
+               "air_conductance_w_per_k", "air_conductance_speed_w_per_k_per_ms08",
+               "road_conductance_w_per_k", "surface_bulk_conductance_w_per_k",
+               "bulk_gas_conductance_w_per_k", "gas_ambient_conductance_w_per_k"})) {
       return "not used by thermal.model = \"trace\" (the measured temperature replaces the "
              "thermal model)";
     }
@@ -137,8 +137,8 @@ std::string UnusedReason(const Scenario& s, std::string_view section, std::strin
   }
   if (section == "wear") {
     const auto law = s.corner.wear_law.kind;
-    const std::string by_law = fmt::format("not used by wear.law = \"{}\"",
-                                           std::string(wear::WearLawName(law)));
+    const std::string by_law =
+        fmt::format("not used by wear.law = \"{}\"", std::string(wear::WearLawName(law)));
     if (key == "archard_k" && law != wear::WearLawKind::kArchard) return by_law;
     if (key == "archard_hardness_k_mm3_shore_per_j" && law != wear::WearLawKind::kArchardHardness)
       return by_law;
@@ -207,7 +207,8 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"tire.rolling_resistance_coefficient", "RRC constant term [-]"},
       {"tire.rolling_resistance_speed_s_per_m", "RRC speed term [s/m]"},
       {"tire.rolling_resistance_speed2_s2_per_m2", "RRC speed^2 term [s^2/m^2]"},
-      {"tire.relaxation_length_x_mm", "sigma_kappa, longitudinal relaxation length [mm] (0 = no lag)"},
+      {"tire.relaxation_length_x_mm",
+       "sigma_kappa, longitudinal relaxation length [mm] (0 = no lag)"},
       {"tire.relaxation_length_y_mm", "sigma_alpha, lateral relaxation length [mm] (0 = no lag)"},
       {"tire.camber_reduction_factor",
        "epsilon_gamma, camber reduction factor [-] in [0, 1] (Pacejka, Tire and Vehicle Dynamics, "
@@ -249,7 +250,8 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"thermal.surface_heat_capacity_j_per_k", "C_s, tread surface node [J/K]"},
       {"thermal.bulk_heat_capacity_j_per_k", "C_b, tread bulk node [J/K]"},
       {"thermal.gas_heat_capacity_j_per_k", "C_g, inflation gas node [J/K]"},
-      {"thermal.friction_heat_fraction", "alpha_f, friction heat into the tire [-] (the rest to the road)"},
+      {"thermal.friction_heat_fraction",
+       "alpha_f, friction heat into the tire [-] (the rest to the road)"},
       {"thermal.hysteresis_bulk_fraction", "f_h, hysteresis heat into the bulk [-]"},
       {"thermal.air_conductance_w_per_k", "h0, surface-air conductance at rest [W/K]"},
       {"thermal.air_conductance_speed_w_per_k_per_ms08", "h1, speed term [W/K per (m/s)^0.8]"},
@@ -267,7 +269,8 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"wear.num_sectors", "N_s, circumferential sectors of the tread map [-]"},
       {"wear.step_depth_mm", "wear-step depth trigger [mm]"},
       {"wear.step_distance_km", "wear-step distance trigger [km] (0 = off)"},
-      {"wear.min_tread_depth_mm", "end of life: the run stops when the remaining depth falls below [mm]"},
+      {"wear.min_tread_depth_mm",
+       "end of life: the run stops when the remaining depth falls below [mm]"},
       {"rig.type", "the rig: drum, flat track, rear axle on a road, or n-axle vehicle"},
       {"rig.drum_diameter_mm", "drum diameter [mm]"},
       {"rig.equivalent_mass_kg", "m_eq, vehicle mass the drum simulates [kg]"},
@@ -296,7 +299,8 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"simulation.time_step_s", "dt while rolling [s]"},
       {"simulation.rest_time_step_s", "dt while resting [s]"},
       {"simulation.slip_force_tolerance_n", "|F_x - F_x,demand| tolerance of the slip solve [N]"},
-      {"simulation.patch_time_step_s", "axle: contact patch evaluated every this [s] (0 = every step)"},
+      {"simulation.patch_time_step_s",
+       "axle: contact patch evaluated every this [s] (0 = every step)"},
       {"simulation.max_memory_mb",
        "bound on the run's estimated memory [MiB]; a scenario beyond it is refused before "
        "allocating"},
@@ -1123,8 +1127,8 @@ void CheckDepths(const toml::table& root, const Scenario& s) {
   const auto fail = [&](std::string_view section, std::string_view key, double v_mm,
                         const char* relation) {
     throw InputError(s.source, line(section, key), fmt::format("{}.{}", section, key),
-                     fmt::format("expected {} tire.tread_depth_mm = {:.6g} mm, got {:.6g} mm", relation,
-                                 tread * 1e3, v_mm));
+                     fmt::format("expected {} tire.tread_depth_mm = {:.6g} mm, got {:.6g} mm",
+                                 relation, tread * 1e3, v_mm));
   };
   if (s.corner.min_tread_depth >= tread) {
     fail("wear", "min_tread_depth_mm", s.corner.min_tread_depth * 1e3, "a depth below");
@@ -1168,8 +1172,8 @@ void CheckRunBudget(const toml::table& root, const Scenario& s) {
                     b.bytes / 1e9, s.simulation.max_memory_mb));
   }
   if (b.steps > s.simulation.max_steps) {
-    const std::string key = b.rolling_steps >= b.rest_steps ? "simulation.time_step_s"
-                                                            : "simulation.rest_time_step_s";
+    const std::string key =
+        b.rolling_steps >= b.rest_steps ? "simulation.time_step_s" : "simulation.rest_time_step_s";
     throw InputError(s.source, line(key), key,
                      fmt::format("the run needs about {:.3g} integration steps, above "
                                  "simulation.max_steps = {:.3g}",

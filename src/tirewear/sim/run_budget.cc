@@ -79,7 +79,8 @@ RunBudget EstimateRunBudget(const Scenario& s) {
   b.steps = b.rolling_steps + b.rest_steps;
 
   if (s.output.timeseries_rate > 0) {
-    const double rows = rolling_time * s.output.timeseries_rate + static_cast<double>(s.phases.size());
+    const double rows =
+        rolling_time * s.output.timeseries_rate + static_cast<double>(s.phases.size());
     b.timeseries_bytes = rows * ((1.0 + channels) * kDouble + kRowName);
   }
   const bool vehicle = s.rig.type == RigType::kRearAxle || s.rig.type == RigType::kMultiAxle;

@@ -1,9 +1,8 @@
 #include "tirewear/io/scenario_file.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +156,8 @@ TEST(ScenarioFile, WrongTypeIsRefused) {
 
 TEST(ScenarioFile, NanIsRefused) {
   const std::string text = Replace(kMinimal, "load_n = 4000.0", "load_n = nan");
-  EXPECT_THAT(ErrorOf(text), HasSubstr("key 'rig.load_n': expected a finite positive number, got nan"));
+  EXPECT_THAT(ErrorOf(text),
+              HasSubstr("key 'rig.load_n': expected a finite positive number, got nan"));
 }
 
 TEST(ScenarioFile, UnknownEnumListsTheChoices) {
@@ -213,7 +213,6 @@ segments = [ { ramp_to = 36.0, duration_s = 5.0 }, { hold_s = 1.0 } ]
   EXPECT_EQ(s.profiles[0].segments[1].kind, common::ProfileSegment::Kind::kHold);
 }
 
-
 // ---- issue 8: every value checked after its conversion to SI, physical ranges, unused keys,
 // bounds before allocating, safe names. Each expected message is the one issue 8 asks for:
 // file, line and key, and what was expected. Line numbers are found in the text itself.
@@ -245,16 +244,17 @@ TEST(ScenarioFileRanges, InfinityIsRefused) {
 
 TEST(ScenarioFileRanges, TemperatureBelowAbsoluteZeroIsRefused) {
   // -300 C = -26.85 K: below absolute zero (0 K = -273.15 C).
-  const std::string text = Replace(kMinimal, "[thermal]\n", "[thermal]\nambient_temperature_c = -300.0\n");
+  const std::string text =
+      Replace(kMinimal, "[thermal]\n", "[thermal]\nambient_temperature_c = -300.0\n");
   ExpectError(text, "ambient_temperature_c", "thermal.ambient_temperature_c",
               "expected a temperature above -273.15 C (absolute zero), got -300");
   const std::string table = Replace(kMinimal, "[20.0, 80.0]", "[-280.0, 80.0]");
   ExpectError(table, "hardness_temperature_c", "rubber.hardness_temperature_c[0]",
               "expected a temperature above -273.15 C (absolute zero), got -280");
   // -273 C is 0.15 K: a temperature.
-  EXPECT_NO_THROW(ParseScenario(
-      Replace(kMinimal, "[thermal]\n", "[thermal]\nambient_temperature_c = -273.0\n"), "mini.toml",
-      ""));
+  EXPECT_NO_THROW(
+      ParseScenario(Replace(kMinimal, "[thermal]\n", "[thermal]\nambient_temperature_c = -273.0\n"),
+                    "mini.toml", ""));
 }
 
 TEST(ScenarioFileRanges, SlipAngleBeyondTheSmallAngleKinematicsIsRefused) {
@@ -274,7 +274,8 @@ TEST(ScenarioFileRanges, SlipAngleBeyondTheSmallAngleKinematicsIsRefused) {
 }
 
 TEST(ScenarioFileRanges, CamberBeyondFifteenDegreesIsRefused) {
-  const std::string text = Replace(kMinimal, "slip_angle_deg = 2.0", "slip_angle_deg = 2.0\ncamber_deg = 16.0");
+  const std::string text =
+      Replace(kMinimal, "slip_angle_deg = 2.0", "slip_angle_deg = 2.0\ncamber_deg = 16.0");
   ExpectError(text, "camber_deg", "rig.camber_deg",
               "expected a camber within +-15 deg (the range the brush model supports), got 16");
   const std::string phase = kMinimal + "camber_deg = -20.0\n";
@@ -294,15 +295,17 @@ TEST(ScenarioFileRanges, SlipRatioAtOrBelowMinusOneIsRefused) {
 TEST(ScenarioFileRanges, DepthsMustLieWithinTheTread) {
   // tread_depth_mm = 8 in kMinimal.
   const std::string min_depth =
-      Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01", "energy_coefficient_mm3_per_j = 0.01\nmin_tread_depth_mm = 9.0");
+      Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01",
+              "energy_coefficient_mm3_per_j = 0.01\nmin_tread_depth_mm = 9.0");
   ExpectError(min_depth, "min_tread_depth_mm", "wear.min_tread_depth_mm",
               "expected a depth below tire.tread_depth_mm = 8 mm, got 9 mm");
   const std::string equal =
-      Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01", "energy_coefficient_mm3_per_j = 0.01\nmin_tread_depth_mm = 8.0");
+      Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01",
+              "energy_coefficient_mm3_per_j = 0.01\nmin_tread_depth_mm = 8.0");
   ExpectError(equal, "min_tread_depth_mm", "wear.min_tread_depth_mm",
               "expected a depth below tire.tread_depth_mm = 8 mm, got 8 mm");
-  const std::string step =
-      Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01", "energy_coefficient_mm3_per_j = 0.01\nstep_depth_mm = 8.5");
+  const std::string step = Replace(kMinimal, "energy_coefficient_mm3_per_j = 0.01",
+                                   "energy_coefficient_mm3_per_j = 0.01\nstep_depth_mm = 8.5");
   ExpectError(step, "step_depth_mm", "wear.step_depth_mm",
               "expected a depth at most tire.tread_depth_mm = 8 mm, got 8.5 mm");
 }
@@ -389,7 +392,8 @@ TEST(ScenarioFileUnusedKeys, SlipRatioOnTheDrumIsRefused) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = Replace(ss.str(), "slip_angle_deg = 0.0", "slip_angle_deg = 0.0\nslip_ratio = 0.05");
+  const std::string text =
+      Replace(ss.str(), "slip_angle_deg = 0.0", "slip_angle_deg = 0.0\nslip_ratio = 0.05");
   try {
     ParseScenario(text, "drum.toml", TIREWEAR_SOURCE_DIR "/scenarios");
     FAIL() << "accepted";
@@ -417,11 +421,12 @@ TEST(ScenarioFileUnusedKeys, KeysOfAnotherRigOrModelAreRefused) {
   ExpectError(kMinimal + "\n[projection]\nmax_update_depth_mm = 0.1\n", "max_update_depth_mm",
               "projection.max_update_depth_mm",
               "not used while projection.target_distance_km = 0 (the projection is off)");
-  ExpectError(Replace(kMinimal, "[thermal]\n", "[thermal]\nmodel = \"trace\"\ntrace_file = \"t.csv\"\n"),
-              // toml++ keeps a table's keys sorted: the first unused one is reported.
-              "air_conductance_w_per_k", "thermal.air_conductance_w_per_k",
-              "not used by thermal.model = \"trace\" (the measured temperature replaces the "
-              "thermal model)");
+  ExpectError(
+      Replace(kMinimal, "[thermal]\n", "[thermal]\nmodel = \"trace\"\ntrace_file = \"t.csv\"\n"),
+      // toml++ keeps a table's keys sorted: the first unused one is reported.
+      "air_conductance_w_per_k", "thermal.air_conductance_w_per_k",
+      "not used by thermal.model = \"trace\" (the measured temperature replaces the "
+      "thermal model)");
 }
 
 TEST(ScenarioFileNames, NamesThatFormPathsAreRefused) {
@@ -465,8 +470,7 @@ TEST(ScenarioFileDump, WritesOnlyUsedKeysWithCommentsAndNoOutputDirectory) {
 TEST(ScenarioFileDump, EveryShippedScenarioLoadsAndRoundTripsByteIdentically) {
   // dump -> parse -> dump is byte-identical (the dump holds resolved paths: base_dir "").
   int count = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(TIREWEAR_SOURCE_DIR "/scenarios")) {
+  for (const auto& entry : std::filesystem::directory_iterator(TIREWEAR_SOURCE_DIR "/scenarios")) {
     if (entry.path().extension() != ".toml") continue;
     const Scenario a = ReadRunnableScenario(entry.path().string());
     const std::string d1 = WriteScenario(a);

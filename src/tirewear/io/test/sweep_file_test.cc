@@ -364,7 +364,6 @@ TEST(SweepFile, BaseScenarioIsSweptWithTheFilesOwnSectionsLaidOver) {
   EXPECT_EQ(c0.name, "rear_axle_toe_sweep_case000");
 }
 
-
 // ---- issue 8 ----
 
 TEST(SweepFileInputs, ASweepOverAKeyTheRigDoesNotUseIsRefused) {
@@ -395,9 +394,9 @@ type = "iso8608"
 }
 
 TEST(SweepFileInputs, ShippedSweepsStillBuildTheirCases) {
-  for (const char* f : {"crane_toe_sweep.toml", "r25b_load_sweep.toml",
-                        "rear_axle_camber_sweep.toml", "rear_axle_gradient_sweep.toml",
-                        "rear_axle_toe_sweep.toml"}) {
+  for (const char* f :
+       {"crane_toe_sweep.toml", "r25b_load_sweep.toml", "rear_axle_camber_sweep.toml",
+        "rear_axle_gradient_sweep.toml", "rear_axle_toe_sweep.toml"}) {
     const std::string path = std::string(TIREWEAR_SOURCE_DIR "/scenarios/") + f;
     EXPECT_NO_THROW(ReadSweepFile(path)) << f;
   }
@@ -422,7 +421,9 @@ TEST(SweepFileInputs, RunnableScenarioOfAFileWithOnlyASweepIsItsBase) {
     std::fputs(kBase.c_str(), f);
     std::fclose(f);
     f = std::fopen(sweep.c_str(), "wb");
-    std::fputs("[sweep]\nbase = \"tw_runnable_base.toml\"\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n", f);
+    std::fputs(
+        "[sweep]\nbase = \"tw_runnable_base.toml\"\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n",
+        f);
     std::fclose(f);
   }
   const Scenario s = ReadRunnableScenario(sweep);

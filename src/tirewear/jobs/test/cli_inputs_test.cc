@@ -64,7 +64,8 @@ class CliInputs : public ::testing::Test {
   /// A small flat-track scenario (10 s at 36 km/h); `extra` is appended.
   static std::string Scenario(const std::string& name, const std::string& extra = "") {
     return R"([scenario]
-name = ")" + name + R"("
+name = ")" +
+           name + R"("
 [tire]
 unloaded_radius_mm = 300.0
 tread_width_mm = 200.0
@@ -136,8 +137,7 @@ TEST_F(CliInputs, DistanceThatOverflowsInSiExitsTwo) {
 TEST_F(CliInputs, SlipAngleOfEightyNineDegreesExitsTwo) {
   std::string text = Scenario("c");
   text.replace(text.find("slip_angle_deg = 2.0"), 20, "slip_angle_deg = 89.0");
-  ExpectRefused(text, "slip_angle_deg", "rig.slip_angle_deg",
-                "expected an angle within +-30 deg");
+  ExpectRefused(text, "slip_angle_deg", "rig.slip_angle_deg", "expected an angle within +-30 deg");
 }
 
 TEST_F(CliInputs, AmbientBelowAbsoluteZeroExitsTwo) {

@@ -201,7 +201,9 @@ TEST_F(Cli, DefaultRunUsesTheEmbeddedDrumScenario) {
 TEST_F(Cli, DumpScenarioPrintsEveryResolvedDefault) {
   const Outcome o = Tirewear("run --dump-scenario");
   ASSERT_EQ(o.status, 0);
-  EXPECT_THAT(o.output, HasSubstr("[contact_patch]\n# N_x, elements along each strip [-]\nnum_elements = 50"));
+  EXPECT_THAT(
+      o.output,
+      HasSubstr("[contact_patch]\n# N_x, elements along each strip [-]\nnum_elements = 50"));
   EXPECT_THAT(o.output, HasSubstr("slip_force_tolerance_n = "));
   // The dump is itself a valid scenario.
   const fs::path p = Write("dumped.toml", o.output);
