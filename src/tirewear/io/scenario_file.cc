@@ -1273,6 +1273,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   return s;
 }
 
+std::string PathNameProblem(std::string_view name) { return NameProblemOf(name); }
+
 Scenario ReadScenarioFile(const std::string& path) {
   const std::string base = std::filesystem::path(path).parent_path().string();
   return ParseScenario(ReadScenarioText(path), path, base);

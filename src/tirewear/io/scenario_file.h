@@ -32,6 +32,9 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
                        const std::string& base_dir);
 /// Reads a scenario file (base_dir = the file's directory). Throws InputError.
 Scenario ReadScenarioFile(const std::string& path);
+/// Why `name` cannot be a scenario, sweep, case or phase name that forms a path (empty, a '/'
+/// or '\\', "..", a leading '.', a control character), or "" when it can.
+std::string PathNameProblem(std::string_view name);
 /// Writes the resolved scenario as TOML (file units, every field present). Parsing the
 /// result gives back the same scenario.
 std::string WriteScenario(const Scenario& scenario);

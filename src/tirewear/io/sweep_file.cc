@@ -453,6 +453,17 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
       throw InputError(source, e.line, e.key, "swept twice in [sweep.values]");
     }
     reader_keys.push_back(rk);
+    if (rk == "scenario.name") {
+      // Swept names form the cases' names (and paths): each one must be a safe name.
+      for (std::size_t i = 0; i < e.values->size(); ++i) {
+        const auto* name = e.values->get(i)->as_string();
+        const std::string what = name ? PathNameProblem(name->get()) : std::string();
+        if (!what.empty()) {
+          throw InputError(source, LineOf(*e.values->get(i)), fmt::format("{}[{}]", e.key, i),
+                           what);
+        }
+      }
+    }
     CheckKeyIsKnown(base, e, comps.back(), source, base_dir);
     spec.keys.push_back(e.key);
   }
@@ -485,6 +496,15 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
   const toml::table* scenario_table = base.get_as<toml::table>("scenario");
   const auto* name_node = scenario_table ? scenario_table->get_as<std::string>("name") : nullptr;
   const std::string base_name = name_node ? name_node->get() : std::string("sweep");
+  if (name_node != nullptr) {
+    // The sweep's results folder is results/<name>: the name must be one path component.
+    if (const std::string what = PathNameProblem(base_name); !what.empty()) {
+      // The line in this file when the name is given here (the copied table keeps none).
+      const toml::table* own = root.get_as<toml::table>("scenario");
+      const toml::node* own_name = own ? own->get("name") : nullptr;
+      throw InputError(source, own_name ? LineOf(*own_name) : 0, "scenario.name", what);
+    }
+  }
   spec.name = base_name;
 
   const int n = static_cast<int>(count);

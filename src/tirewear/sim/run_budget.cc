@@ -55,7 +55,7 @@ RunBudget EstimateRunBudget(const Scenario& s) {
     channels = 5.0 + 2.0 * 11.0;  // axle_rig.cc: 5 + 11 per wheel
   } else if (s.rig.type == RigType::kMultiAxle) {
     const double axles = static_cast<double>(s.rig.multi_axle.vehicle.axles.size());
-    b.wheels = 2.0 * axles * (s.rig.multi_axle.compare_linear ? 2.0 : 1.0);
+    b.wheels = 2.0 * axles;        // the linear comparison keeps whole-patch tallies only
     channels = 5.0 + 8.0 * axles;  // vehicle_rig.cc: 5 + 4 per wheel
   }
 

@@ -11,7 +11,7 @@
 //     element of the N_y x N_x grid and 1 per strip; wear/tread_state.h: 3 doubles per cell of
 //     the N_y x N_s depth map and 2 per strip; sim/wheel_corner.h: 2 per strip), times the
 //     rig's wheels (1 on the drum and flat track, 2 on the rear axle, 2 per axle on the n-axle
-//     vehicle, twice that with compare_linear);
+//     vehicle; its linear comparison keeps a few whole-patch tallies, not counted);
 //   the time series (sim/runner.h RunResult): rolling seconds x timeseries_rate_hz rows of
 //     (1 + the rig's channels) doubles, plus the row's phase name (a std::string, 32 bytes);
 //   the ISO 8608 road (road/iso8608.h): length / step samples on 2 tracks, 8 bytes each.

@@ -445,5 +445,24 @@ TEST(SweepFileInputs, RunnableScenarioOfAScenarioWithASweepIsTheScenario) {
   std::remove(path.c_str());
 }
 
+TEST(SweepFileInputs, SweptScenarioNamesThatFormPathsAreRefused) {
+  const std::string text = kBase + R"(
+[sweep]
+[sweep.values]
+"scenario.name" = ["ok", "../../x"]
+)";
+  EXPECT_EQ(ErrorOf(text), "s.toml:" + std::to_string(LineWith(text, "\"scenario.name\" =")) +
+                               ": key 'scenario.name[1]': expected a name without '..' (it "
+                               "forms a path under results/)");
+}
+
+TEST(SweepFileInputs, ASweepNamedLikeAPathIsRefused) {
+  std::string text = kBase + "\n[sweep]\n[sweep.values]\n\"rig.load_n\" = [1000.0]\n";
+  text.replace(text.find("name = \"mini\""), 13, "name = \"a/b\"");
+  EXPECT_EQ(ErrorOf(text),
+            "s.toml:2: key 'scenario.name': expected a name without '/' or '\\' "
+            "(it forms one folder under results/)");
+}
+
 }  // namespace
 }  // namespace tirewear::io
