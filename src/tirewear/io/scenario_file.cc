@@ -946,8 +946,13 @@ void ReadProfiles(Reader& r, const toml::table& root, Scenario& s) {
       throw InputError(r.file(), LineOf(*t), path + ".channel", e.what());
     }
     const Unit u{unit.scale, unit.offset};
-    r.Num("initial", p.initial, u, unit.non_negative ? Check::kNonNegative : Check::kAny,
-          Need::kRequired);
+    // The channel's physical range (io/value_check.h), as for the [rig] and [[phase]] keys.
+    Check range = unit.non_negative ? Check::kNonNegative : Check::kAny;
+    if (unit.si_name == "slip_angle") range = Check::kSlipAngle;
+    if (unit.si_name == "camber") range = Check::kCamber;
+    if (unit.si_name == "slip_ratio") range = Check::kSlipRatio;
+    if (unit.si_name == "temperature") range = Check::kTemperature;
+    r.Num("initial", p.initial, u, range, Need::kRequired);
     r.Int("repeat", p.repeat, 1, kMaxProfileRepeat);
     r.Str("note", p.note);
     const toml::node* segs = r.Find("segments", Need::kRequired, "a list of segments");
@@ -971,8 +976,7 @@ void ReadProfiles(Reader& r, const toml::table& root, Scenario& s) {
         r.Num("hold_s", seg.duration, kOne, Check::kPositive, Need::kRequired);
       } else {
         seg.kind = ProfileSegment::Kind::kRamp;
-        r.Num("ramp_to", seg.target, u, unit.non_negative ? Check::kNonNegative : Check::kAny,
-              Need::kRequired);
+        r.Num("ramp_to", seg.target, u, range, Need::kRequired);
         r.Num("duration_s", seg.duration, kOne, Check::kPositive, Need::kRequired);
       }
       r.Leave("ramp_to, duration_s, hold_s");

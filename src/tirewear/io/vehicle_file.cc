@@ -351,7 +351,9 @@ void ReadAxle(TableReader& r, std::size_t n, AxleSpec* a, AxleExtras* e, AxleKey
   keys->has_static_load = r.Has("static_load_n");
   a->static_load = r.Number("static_load_n", kOne, Check::kPositive, Need::kOptional);
   keys->toe = OneOf(r, "toe_deg", "toe_arcmin", [&](std::string_view k, bool) {
-    const auto toe = r.Pair(k, k == "toe_deg" ? kDeg : kArcmin, Check::kAny, "[left, right]", true);
+    // Within the slip-angle bound of the brush patch (io/value_check.h).
+    const auto toe =
+        r.Pair(k, k == "toe_deg" ? kDeg : kArcmin, Check::kSlipAngle, "[left, right]", true);
     if (toe) {
       a->toe_offset_left = (*toe)[0];
       a->toe_offset_right = (*toe)[1];
@@ -377,7 +379,7 @@ void ReadAxle(TableReader& r, std::size_t n, AxleSpec* a, AxleExtras* e, AxleKey
   e->kinematics_travel = r.List("kinematics_travel_mm", kMm, Check::kAny);
   e->toe_change = r.List("toe_change_arcmin", kArcmin, Check::kAny);
   e->camber_change = r.List("camber_change_arcmin", kArcmin, Check::kAny);
-  e->camber0 = r.Number("camber_arcmin", kArcmin, Check::kAny, Need::kOptional);
+  e->camber0 = r.Number("camber_arcmin", kArcmin, Check::kCamber, Need::kOptional);
   e->toe_per_fx = r.Number("toe_per_fx_arcmin_per_kn", kArcminPerKn, Check::kAny, Need::kOptional);
   e->camber_per_fx =
       r.Number("camber_per_fx_arcmin_per_kn", kArcminPerKn, Check::kAny, Need::kOptional);

@@ -324,6 +324,18 @@ TEST(ScenarioFileRanges, IntegersMustFitAndBeIntegers) {
               "expected an integer in [1, 1000000000], got 1000 (not an integer)");
 }
 
+TEST(ScenarioFileRanges, ProfileChannelsKeepTheirPhysicalRange) {
+  const std::string text = kMinimal + R"(
+[profile.steer]
+channel = "slip_angle_deg"
+initial = 0.0
+segments = [ { ramp_to = 45.0, duration_s = 5.0 } ]
+)";
+  ExpectError(text, "ramp_to", "profile.steer.segments[0].ramp_to",
+              "expected an angle within +-30 deg (the brush patch uses small-angle slip "
+              "kinematics), got 45");
+}
+
 TEST(ScenarioFileBudget, TinyTimeStepIsRefusedNamingTheKeyAndTheBound) {
   // Issue 8: 1e-12 s overflowed the int step count. 10 s / 1e-12 s = 1e13 steps > 1e10.
   const std::string text = kMinimal + "\n[simulation]\ntime_step_s = 1e-12\n";

@@ -450,6 +450,13 @@ TEST(VehicleFileErrors, InfinityIsRefusedAfterConversion) {
             "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got inf");
 }
 
+TEST(VehicleFileErrors, ToeBeyondTheSlipAngleBoundIsRefused) {
+  // The toe is a slip angle for the brush patch: within +-30 deg (io/value_check.h).
+  EXPECT_EQ(ErrorOf(Replace(kTiny, "x_mm = 2000.0\n", "x_mm = 2000.0\ntoe_deg = 40.0\n")),
+            "tiny.toml:13: key 'axle[0].toe_deg': expected an angle within +-30 deg (the brush "
+            "patch uses small-angle slip kinematics), got 40");
+}
+
 TEST(VehicleFileErrors, ToeInDegreesAndArcminutesIsAmbiguous) {
   EXPECT_EQ(ErrorOf(Replace(kTiny, "x_mm = 2000.0\n",
                             "x_mm = 2000.0\ntoe_deg = 0.1\ntoe_arcmin = 6.0\n")),
