@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -172,22 +173,23 @@ TEST(SweepFile, DottedKeysPhaseIndicesStringsAndBooleans) {
 [sweep.values]
 rig.load_n = [3000.0]
 "phase[1].duration_s" = [30.0, 90.0]
-"wear.law" = ["energy", "archard"]
+"rubber.interpolation" = ["pchip", "linear"]
 "contact_patch.micro_slip" = [true]
 )";
   const SweepSpec spec = ParseSweep(text, "s.toml");
-  EXPECT_THAT(spec.keys, ElementsAre("rig.load_n", "phase[1].duration_s", "wear.law",
+  EXPECT_THAT(spec.keys, ElementsAre("rig.load_n", "phase[1].duration_s", "rubber.interpolation",
                                      "contact_patch.micro_slip"));
   ASSERT_EQ(spec.cases.size(), 4u);  // 1 x 2 x 2 x 1
   const Scenario s = CaseScenario(spec, 3);
   EXPECT_DOUBLE_EQ(s.rig.load, 3000.0);
   EXPECT_DOUBLE_EQ(s.phases[1].duration, 90.0);
   EXPECT_DOUBLE_EQ(s.phases[0].duration, 10.0);
-  EXPECT_EQ(s.corner.wear_law.kind, wear::WearLawKind::kArchard);
+  EXPECT_EQ(s.corner.rubber.interpolation, common::Interpolation::kLinear);
   EXPECT_TRUE(s.corner.patch.micro_slip);
   EXPECT_THAT(spec.cases[3].values,
               ElementsAre(Pair("rig.load_n", "3000"), Pair("phase[1].duration_s", "90"),
-                          Pair("wear.law", "archard"), Pair("contact_patch.micro_slip", "true")));
+                          Pair("rubber.interpolation", "linear"),
+                          Pair("contact_patch.micro_slip", "true")));
 }
 
 TEST(SweepFile, ARunIgnoresTheSweepTable) {
@@ -360,6 +362,106 @@ TEST(SweepFile, BaseScenarioIsSweptWithTheFilesOwnSectionsLaidOver) {
   EXPECT_NEAR(c0.rig.axle.params.toe0, -20.0 / 60.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(c0.rig.axle.params.camber0, series.rig.axle.params.camber0);
   EXPECT_EQ(c0.name, "rear_axle_toe_sweep_case000");
+}
+
+// ---- issue 8 ----
+
+TEST(SweepFileInputs, ASweepOverAKeyTheRigDoesNotUseIsRefused) {
+  // kBase is a flat track: it has no drum, so sweeping its diameter would give equal cases.
+  const std::string text = kBase + R"(
+[sweep]
+[sweep.values]
+"rig.drum_diameter_mm" = [400.0, 500.0]
+)";
+  EXPECT_EQ(ErrorOf(text),
+            "s.toml:" + std::to_string(LineWith(text, "\"rig.drum_diameter_mm\"")) +
+                ": key 'rig.drum_diameter_mm': not used by rig.type = \"flat_track\" (only the "
+                "drum rig has a drum and its road-load demand); swept in [sweep.values]");
+}
+
+TEST(SweepFileInputs, ASweepOverAnUnusedSectionIsRefused) {
+  const std::string text = kBase + R"(
+[road]
+type = "iso8608"
+
+[sweep]
+[sweep.values]
+"road.length_m" = [100.0, 200.0]
+)";
+  EXPECT_EQ(ErrorOf(text), "s.toml:" + std::to_string(LineWith(text, "\"road.length_m\"")) +
+                               ": key 'road.length_m': not used by rig.type = \"flat_track\" "
+                               "(only the rear axle runs on a [road]); swept in [sweep.values]");
+}
+
+TEST(SweepFileInputs, ShippedSweepsStillBuildTheirCases) {
+  for (const char* f :
+       {"crane_toe_sweep.toml", "r25b_load_sweep.toml", "rear_axle_camber_sweep.toml",
+        "rear_axle_gradient_sweep.toml", "rear_axle_toe_sweep.toml"}) {
+    const std::string path = std::string(TIREWEAR_SOURCE_DIR "/scenarios/") + f;
+    EXPECT_NO_THROW(ReadSweepFile(path)) << f;
+  }
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfASweepWithBaseIsTheBaseCase) {
+  // r25b_load_sweep.toml: base = "r25b_drum.toml", its own name and a single phase WT1 laid
+  // over the base (the file's comment); the load stays the base's 978.6 N.
+  const Scenario s = ReadRunnableScenario(TIREWEAR_SOURCE_DIR "/scenarios/r25b_load_sweep.toml");
+  EXPECT_EQ(s.name, "r25b_load_sweep");
+  ASSERT_EQ(s.phases.size(), 1u);
+  EXPECT_EQ(s.phases[0].name, "WT1");
+  EXPECT_NEAR(s.rig.load, 978.6, 1e-12);
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfAFileWithOnlyASweepIsItsBase) {
+  const std::string dir = ::testing::TempDir();
+  const std::string base = dir + "/tw_runnable_base.toml";
+  const std::string sweep = dir + "/tw_runnable_sweep.toml";
+  {
+    std::FILE* f = std::fopen(base.c_str(), "wb");
+    std::fputs(kBase.c_str(), f);
+    std::fclose(f);
+    f = std::fopen(sweep.c_str(), "wb");
+    std::fputs(
+        "[sweep]\nbase = \"tw_runnable_base.toml\"\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n",
+        f);
+    std::fclose(f);
+  }
+  const Scenario s = ReadRunnableScenario(sweep);
+  EXPECT_EQ(s.name, "mini");
+  EXPECT_DOUBLE_EQ(s.rig.load, 4000.0);
+  EXPECT_EQ(WriteScenario(s), WriteScenario(ReadScenarioFile(base)));
+  std::remove(base.c_str());
+  std::remove(sweep.c_str());
+}
+
+TEST(SweepFileInputs, RunnableScenarioOfAScenarioWithASweepIsTheScenario) {
+  const std::string path = ::testing::TempDir() + "/tw_runnable_self.toml";
+  const std::string text = kBase + "\n[sweep]\n[sweep.values]\n\"rig.load_n\" = [1.0, 2.0]\n";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  const Scenario s = ReadRunnableScenario(path);
+  EXPECT_DOUBLE_EQ(s.rig.load, 4000.0);
+  std::remove(path.c_str());
+}
+
+TEST(SweepFileInputs, SweptScenarioNamesThatFormPathsAreRefused) {
+  const std::string text = kBase + R"(
+[sweep]
+[sweep.values]
+"scenario.name" = ["ok", "../../x"]
+)";
+  EXPECT_EQ(ErrorOf(text), "s.toml:" + std::to_string(LineWith(text, "\"scenario.name\" =")) +
+                               ": key 'scenario.name[1]': expected a name without '..' (it "
+                               "forms a path under results/)");
+}
+
+TEST(SweepFileInputs, ASweepNamedLikeAPathIsRefused) {
+  std::string text = kBase + "\n[sweep]\n[sweep.values]\n\"rig.load_n\" = [1000.0]\n";
+  text.replace(text.find("name = \"mini\""), 13, "name = \"a/b\"");
+  EXPECT_EQ(ErrorOf(text),
+            "s.toml:2: key 'scenario.name': expected a name without '/' or '\\' "
+            "(it forms one folder under results/)");
 }
 
 }  // namespace

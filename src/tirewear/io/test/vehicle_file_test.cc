@@ -441,7 +441,20 @@ TEST(VehicleFileErrors, NegativeMassIsRejected) {
   EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = -10000.0")),
             "tiny.toml:2: key 'vehicle.mass_kg': expected a positive number, got -10000");
   EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = nan")),
-            "tiny.toml:2: key 'vehicle.mass_kg': expected a positive number, got nan");
+            "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got nan");
+}
+
+TEST(VehicleFileErrors, InfinityIsRefusedAfterConversion) {
+  // Issue 8: every value finite after its conversion to SI (io/value_check.h).
+  EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0", "mass_kg = inf")),
+            "tiny.toml:2: key 'vehicle.mass_kg': expected a finite positive number, got inf");
+}
+
+TEST(VehicleFileErrors, ToeBeyondTheSlipAngleBoundIsRefused) {
+  // The toe is a slip angle for the brush patch: within +-30 deg (io/value_check.h).
+  EXPECT_EQ(ErrorOf(Replace(kTiny, "x_mm = 2000.0\n", "x_mm = 2000.0\ntoe_deg = 40.0\n")),
+            "tiny.toml:13: key 'axle[0].toe_deg': expected an angle within +-30 deg (the brush "
+            "patch uses small-angle slip kinematics), got 40");
 }
 
 TEST(VehicleFileErrors, ToeInDegreesAndArcminutesIsAmbiguous) {
