@@ -4,7 +4,8 @@
 //                      [--write FILE] [--output DIR]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
-// Exit codes: 0 success, 1 runtime failure, 2 bad input (message names file, line and key).
+// Exit codes: 0 success, 1 runtime failure (also: another run holds the output folder's lock,
+// or an output path is a symlink), 2 bad input (message names file, line and key).
 // A sweep whose cases ran exits 0 even when some cases failed (their count on stderr).
 
 #include <fmt/format.h>
@@ -75,11 +76,15 @@ int RunCommand(const std::string& scenario_path, std::string output, bool dump) 
     return 0;
   }
   if (output.empty()) output = s.output.directory;
+  io::ResultSet set(output);  // the lock, taken now: a second run into `output` fails at once
+  const io::ResultOptions files = io::ResultOptionsFor(s);
   ProgressLine progress(s.output.progress);
   sim::RunOptions opt;
+  opt.record_timeseries = files.timeseries;
   opt.progress = [&](double f) { progress(f); };
   const sim::RunResult r = sim::RunScenario(s, opt);
-  io::WriteResults(r, output);
+  io::AddResults(r, set, files);
+  set.Publish();
   std::cout << io::SummaryTable(r) << "results: " << output << "\n";
   return 0;
 }
@@ -91,19 +96,30 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
       &s, phase, mass_g * 1e-3, 1e-6,
       projected ? jobs::CalibrationTarget::kProjection : jobs::CalibrationTarget::kPhase);
   if (output.empty()) output = s.output.directory;
-  if (write_path.empty()) write_path = output + "/" + s.name + "_calibrated.toml";
-  io::WriteFileAtomic(write_path, io::WriteScenario(s));
+  io::ResultSet set(output);
+  // The calibrated scenario goes into the result set when it lies in the output folder (the
+  // default), else it is written on its own.
+  const bool in_set = write_path.empty();
+  if (in_set) write_path = output + "/" + s.name + "_calibrated.toml";
+  if (in_set) {
+    set.Add(s.name + "_calibrated.toml", io::WriteScenario(s));
+  } else {
+    io::WriteFileAtomic(write_path, io::WriteScenario(s));
+  }
   std::cout << "calibrated " << wear::WearLawName(s.corner.wear_law.kind)
             << " coefficient: " << fmt::format("{:.6g}", c.coefficient) << " (SI) after " << c.runs
             << " runs; " << (projected ? std::string("projection") : phase)
             << " predicted per tire " << fmt::format("{:.4f}", c.predicted_mass * 1e3)
             << " g (measured " << mass_g << " g)\n";
   std::cout << "calibrated scenario: " << write_path << "\n";
+  const io::ResultOptions files = io::ResultOptionsFor(s);
   ProgressLine progress(s.output.progress);
   sim::RunOptions opt;
+  opt.record_timeseries = files.timeseries;
   opt.progress = [&](double f) { progress(f); };
   const sim::RunResult r = sim::RunScenario(s, opt);
-  io::WriteResults(r, output);
+  io::AddResults(r, set, files);
+  set.Publish();
   std::cout << io::SummaryTable(r) << "results: " << output << "\n";
   return 0;
 }

@@ -145,16 +145,68 @@ std::string SummaryJson(const RunResult& r) {
     root["all_tires"] = all;
   }
   if (r.multi_axle.enabled) root["lateral_wear"] = MultiAxleJson(r.multi_axle);
+  root["files"] = ResultFilesJson(r);
   return root.dump(2) + "\n";
 }
 
+namespace {
+
+/// A CSV text field (RFC 4180): quoted, quotes doubled, when it holds a comma, a quote or a
+/// line break; otherwise as is.
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string CsvHeader(const std::vector<std::string>& columns) {
+  std::string out;
+  for (const auto& c : columns) out.append(out.empty() ? "" : ",").append(CsvField(c));
+  return out + "\n";
+}
+
+}  // namespace
+
+std::vector<std::string> TimeseriesColumns(const RunResult& r) {
+  std::vector<std::string> c = {"phase"};
+  c.insert(c.end(), r.timeseries_columns.begin(), r.timeseries_columns.end());
+  return c;
+}
+
+std::vector<std::string> WearProfileColumns(const RunResult& r) {
+  std::vector<std::string> c = {"tire", "strip", "y_mm", "worn_depth_mm",
+                                "projected_wear_g_per_mm"};
+  const int ns = r.tires.empty() ? 0 : r.tires[0].num_sectors;
+  for (int k = 0; k < ns; ++k) c.push_back(fmt::format("sector_{}_mm", k));
+  return c;
+}
+
+nlohmann::ordered_json ResultFilesJson(const RunResult& r) {
+  nlohmann::ordered_json files;
+  nlohmann::ordered_json ts;
+  ts["rows"] = "one per output interval (output.timeseries_rate_hz); no file when it is 0";
+  ts["columns"] = TimeseriesColumns(r);
+  files["timeseries.csv"] = ts;
+  nlohmann::ordered_json wp;
+  wp["rows"] = "one per tire and strip";
+  wp["description"] =
+      "worn depth per strip (mean over sectors) and per sector [mm]; y_mm is the strip centre "
+      "in the wheel frame (left +); projected_wear_g_per_mm is the linear projection's lateral "
+      "distribution (0 without one)";
+  wp["columns"] = WearProfileColumns(r);
+  files["wear_profile.csv"] = wp;
+  return files;
+}
+
 std::string TimeseriesCsv(const RunResult& r) {
-  std::string out = "phase";
-  for (const auto& c : r.timeseries_columns) out += "," + c;
-  out += "\n";
+  std::string out = CsvHeader(TimeseriesColumns(r));
   const std::size_t nc = r.timeseries_columns.size();
   for (std::size_t row = 0; row < r.timeseries_phase.size(); ++row) {
-    out += r.timeseries_phase[row];
+    out += CsvField(r.timeseries_phase[row]);
     for (std::size_t c = 0; c < nc; ++c) out += fmt::format(",{:.9g}", r.timeseries[row * nc + c]);
     out += "\n";
   }
@@ -162,14 +214,10 @@ std::string TimeseriesCsv(const RunResult& r) {
 }
 
 std::string WearProfileCsv(const RunResult& r) {
-  // One row per tire and strip: mean worn depth, the projected lateral distribution (if a
-  // linear projection ran), then the depth of every sector.
-  std::string out =
-      "# worn depth per strip (mean over sectors) and per sector; y in the wheel frame (left +)\n"
-      "tire,strip,y_mm,worn_depth_mm,projected_wear_g_per_mm";
-  const int ns = r.tires.empty() ? 0 : r.tires[0].num_sectors;
-  for (int k = 0; k < ns; ++k) out += fmt::format(",sector_{}_mm", k);
-  out += "\n";
+  // One header row (what the columns mean is in summary.json, ResultFilesJson), then one row
+  // per tire and strip: mean worn depth, the projected lateral distribution (if a linear
+  // projection ran), then the depth of every sector.
+  std::string out = CsvHeader(WearProfileColumns(r));
   for (const auto& t : r.tires) {
     for (int j = 0; j < t.num_strips; ++j) {
       double mean = 0.0;
@@ -178,8 +226,8 @@ std::string WearProfileCsv(const RunResult& r) {
       const double projected = t.projection.strip_mass.empty()
                                    ? 0.0
                                    : t.projection.strip_mass[j] * 1e3 / (t.strip_width * 1e3);
-      out += fmt::format("{},{},{:.9g},{:.9g},{:.9g}", t.name, j, t.strip_y[j] * 1e3, mean * 1e3,
-                         projected);
+      out += fmt::format("{},{},{:.9g},{:.9g},{:.9g}", CsvField(t.name), j, t.strip_y[j] * 1e3,
+                         mean * 1e3, projected);
       for (int k = 0; k < t.num_sectors; ++k) {
         out += fmt::format(",{:.9g}", t.depth_map[j * t.num_sectors + k] * 1e3);
       }
@@ -189,14 +237,23 @@ std::string WearProfileCsv(const RunResult& r) {
   return out;
 }
 
-void WriteResults(const RunResult& r, const std::string& dir) {
-  // Build every file first, so that a failure leaves nothing half-written.
-  const std::string summary = SummaryJson(r);
-  const std::string ts = TimeseriesCsv(r);
-  const std::string profile = WearProfileCsv(r);
-  io::WriteFileAtomic(dir + "/timeseries.csv", ts);
-  io::WriteFileAtomic(dir + "/wear_profile.csv", profile);
-  io::WriteFileAtomic(dir + "/summary.json", summary);
+ResultOptions ResultOptionsFor(const sim::Scenario& s) {
+  ResultOptions o;
+  o.timeseries = s.output.timeseries_rate > 0.0;
+  return o;
+}
+
+void AddResults(const RunResult& r, ResultSet& set, const ResultOptions& options,
+                const std::string& prefix) {
+  if (options.timeseries) set.Add(prefix + "timeseries.csv", TimeseriesCsv(r));
+  set.Add(prefix + "wear_profile.csv", WearProfileCsv(r));
+  set.Add(prefix + "summary.json", SummaryJson(r));
+}
+
+void WriteResults(const RunResult& r, const std::string& dir, const ResultOptions& options) {
+  ResultSet set(dir);
+  AddResults(r, set, options);
+  set.Publish();
 }
 
 std::string SummaryTable(const RunResult& r) {

@@ -1,15 +1,25 @@
 #pragma once
-// Result files of a run (all written atomically, io/output_file.h):
+// Result files of a run, published as one set (io/output_file.h: a reader sees all of them from
+// one run, never a mix of two):
 //   summary.json      per tire and per phase: mass_loss_g, volume_loss_mm3, distance_km,
 //                     mg_per_km, friction_energy_j, mean/max_tread_temperature_c,
-//                     min_hardness_shore_a, wear_steps; the total; the projection if any
-//   timeseries.csv    one row per output interval (columns in RunResult::timeseries_columns)
-//   wear_profile.csv  worn depth per strip (mean over sectors) and the strip x sector map
-// Numbers are printed with fmt's shortest round-trip form, so the same run gives
-// byte-identical files.
+//                     min_hardness_shore_a, wear_steps; the total; the projection if any;
+//                     "files": what each CSV holds and its columns (ResultFilesJson)
+//   timeseries.csv    one row per output interval: phase, time_s, then the rig's channels
+//                     (RunResult::timeseries_columns); not written when
+//                     output.timeseries_rate_hz = 0 (ResultOptions::timeseries)
+//   wear_profile.csv  one row per tire and strip: tire, strip, y_mm, worn_depth_mm,
+//                     projected_wear_g_per_mm, sector_0_mm ... sector_<n-1>_mm
+// Both CSV files are plain: one header row, then data (no comment lines), so that pandas'
+// read_csv and Python's csv.DictReader read them with default options; a text field holding a
+// comma, a quote or a line break is quoted (RFC 4180). Numbers are printed with "{:.9g}", so
+// the same run gives byte-identical files.
 
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "tirewear/io/output_file.h"
 #include "tirewear/sim/runner.h"
 
 namespace tirewear::io {
@@ -19,8 +29,28 @@ using sim::RunResult;
 std::string SummaryJson(const RunResult& r);
 std::string TimeseriesCsv(const RunResult& r);
 std::string WearProfileCsv(const RunResult& r);
-/// Writes the three files into dir (created if missing).
-void WriteResults(const RunResult& r, const std::string& dir);
+/// The header of timeseries.csv: "phase", then RunResult::timeseries_columns.
+std::vector<std::string> TimeseriesColumns(const RunResult& r);
+/// The header of wear_profile.csv (see above; one sector column per sector of the first tire).
+std::vector<std::string> WearProfileColumns(const RunResult& r);
+/// summary.json's "files" key: for each CSV file, what a row is and its columns (the metadata
+/// that wear_profile.csv once carried in a '#' line).
+nlohmann::ordered_json ResultFilesJson(const RunResult& r);
+
+struct ResultOptions {
+  /// Write timeseries.csv; false when output.timeseries_rate_hz = 0 (the run then records no
+  /// rows either: sim::RunOptions::record_timeseries = false).
+  bool timeseries = true;
+};
+/// What the run's [output] asks for: timeseries only when output.timeseries_rate_hz > 0.
+ResultOptions ResultOptionsFor(const sim::Scenario& s);
+/// Adds summary.json, wear_profile.csv and (if asked) timeseries.csv to the set, under
+/// `prefix` (e.g. "case_003/"; "" for the set's top level).
+void AddResults(const RunResult& r, ResultSet& set, const ResultOptions& options = {},
+                const std::string& prefix = "");
+/// Publishes the files of AddResults as one set into dir (io/output_file.h: lock, temporary
+/// folder, exchange). Throws std::runtime_error (lock held, symlink, I/O error).
+void WriteResults(const RunResult& r, const std::string& dir, const ResultOptions& options = {});
 /// A short fixed-width table of the phases for stdout.
 std::string SummaryTable(const RunResult& r);
 

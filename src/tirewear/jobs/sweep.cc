@@ -5,14 +5,17 @@
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tirewear/io/output_file.h"
 #include "tirewear/io/results.h"
@@ -27,8 +30,19 @@ using sim::RunResult;
 using sim::RunScenario;
 namespace {
 
+std::string CaseName(int index) { return fmt::format("case_{:03d}", index); }
+
 std::string CaseDir(const std::string& output_dir, int index) {
-  return fmt::format("{}/case_{:03d}", output_dir, index);
+  return output_dir + "/" + CaseName(index);
+}
+
+/// `p` made absolute against base_dir (itself made absolute against the working directory).
+void MakeAbsolute(toml::node* n, const std::string& base_dir) {
+  auto* v = n ? n->as_string() : nullptr;
+  if (v == nullptr || v->get().empty()) return;
+  const std::filesystem::path p(v->get());
+  if (p.is_absolute()) return;
+  *v = std::filesystem::absolute(std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
 /// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break, or
@@ -43,21 +57,49 @@ std::string CsvField(const std::string& s, bool force = false) {
   return out + "\"";
 }
 
+}  // namespace
+
+std::string CaseScenarioText(const std::string& text, const std::string& base_dir) {
+  // The leading comment lines (the case header) are kept; the rest is the TOML the sweep
+  // reader serialised, so re-serialising it keeps every line where it was.
+  std::size_t body = 0;
+  while (body < text.size() && text[body] == '#') {
+    const std::size_t eol = text.find('\n', body);
+    body = eol == std::string::npos ? text.size() : eol + 1;
+  }
+  toml::table t = toml::parse(std::string_view(text).substr(body));
+  MakeAbsolute(t.at_path("thermal.trace_file").node(), base_dir);
+  MakeAbsolute(t.at_path("road.file").node(), base_dir);
+  MakeAbsolute(t.at_path("vehicle.file").node(), base_dir);
+  if (toml::array* phases = t.get_as<toml::array>("phase")) {
+    for (toml::node& p : *phases) {
+      if (toml::table* pt = p.as_table()) MakeAbsolute(pt->get("trace_file"), base_dir);
+    }
+  }
+  std::ostringstream os;
+  os << t;
+  return text.substr(0, body) + os.str() + "\n";
+}
+
+namespace {
+
 void RunCase(const io::SweepCase& c, const std::string& base_dir, const std::string& source,
-             const std::string& output_dir, SweepCaseResult& out) {
+             const std::string& output_dir, io::ResultSet* set, SweepCaseResult& out) {
   out.index = c.index;
   out.values = c.values;
   try {
     std::string case_source = fmt::format("{} (case {:03d})", source, c.index);
-    if (!output_dir.empty()) {
+    const std::string text = CaseScenarioText(c.scenario_text, base_dir);
+    if (set != nullptr) {
       case_source = CaseDir(output_dir, c.index) + "/scenario.toml";
-      io::WriteFileAtomic(case_source, c.scenario_text);
+      set->Add(CaseName(c.index) + "/scenario.toml", text);
     }
-    const sim::Scenario s = io::ParseScenario(c.scenario_text, case_source, base_dir);
+    const sim::Scenario s = io::ParseScenario(text, case_source, base_dir);
+    const io::ResultOptions files = io::ResultOptionsFor(s);
     RunOptions opt;
-    opt.record_timeseries = true;
+    opt.record_timeseries = set != nullptr && files.timeseries;
     const RunResult r = RunScenario(s, opt);
-    if (!output_dir.empty()) io::WriteResults(r, CaseDir(output_dir, c.index));
+    if (set != nullptr) io::AddResults(r, *set, files, CaseName(c.index) + "/");
     out.figures = sim::Figures(r);
     out.ok = true;
   } catch (const std::exception& e) {
@@ -91,6 +133,12 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
   const int n = static_cast<int>(spec.cases.size());
   result.cases.resize(spec.cases.size());
 
+  // The whole folder is one result set (io/output_file.h): locked now, so that a second sweep
+  // into it fails at once; published after the last case, so that case folders of an older,
+  // larger sweep vanish with it.
+  std::unique_ptr<io::ResultSet> set;
+  if (!output_dir.empty()) set = std::make_unique<io::ResultSet>(output_dir);
+
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   // More threads than cores were asked for: lift oneTBB's worker limit for this sweep (it
@@ -103,7 +151,7 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
   tbb::task_arena arena(threads >= 1 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(0, n, [&](int i) {
-      RunCase(spec.cases[i], base_dir, source, output_dir, result.cases[i]);
+      RunCase(spec.cases[i], base_dir, source, output_dir, set.get(), result.cases[i]);
       const int finished = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -133,7 +181,10 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
       result.best_value = *f;
     }
   }
-  if (!output_dir.empty()) io::WriteFileAtomic(output_dir + "/sweep.csv", SweepCsv(result));
+  if (set) {
+    set->Add("sweep.csv", SweepCsv(result));
+    set->Publish();
+  }
   return result;
 }
 

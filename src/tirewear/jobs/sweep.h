@@ -2,10 +2,16 @@
 // Parameter sweeps (io/sweep_file.h builds the cases): every case is parsed, run and written
 // like `tirewear run`, in parallel with oneTBB, and its figures collected for one table.
 //
-// Output in output_dir (nothing written when it is empty):
-//   case_NNN/scenario.toml   the case's scenario (messages about the case name this file)
-//   case_NNN/summary.json, timeseries.csv, wear_profile.csv   (sim/results.h)
-//   sweep.csv                one row per case (SweepCsv), written last
+// Output in output_dir (nothing written when it is empty), published as one result set
+// (io/output_file.h): locked while the sweep runs, swapped in whole after the last case, so the
+// case folders of an older sweep into the same folder vanish:
+//   case_NNN/scenario.toml   the case's scenario, every file key (phase trace_file,
+//                            thermal.trace_file, road.file, vehicle.file) an absolute path, so
+//                            that `tirewear run` runs it from anywhere (messages about the case
+//                            name this file)
+//   case_NNN/summary.json, wear_profile.csv, timeseries.csv (unless the case's
+//                            output.timeseries_rate_hz = 0)   (io/results.h)
+//   sweep.csv                one row per case (SweepCsv)
 // Determinism: results are stored by case index and every case is independent, so the files
 // and SweepCsv are byte-identical for any thread count.
 // A case that throws (an out-of-range swept value, a bad trace, ...) is recorded with its
@@ -21,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "tirewear/io/output_file.h"
 #include "tirewear/io/sweep_file.h"
 
 namespace tirewear::jobs {
@@ -57,6 +64,10 @@ using SweepProgress = std::function<void(int, int)>;
 SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
                      const std::string& source, int threads, const std::string& output_dir,
                      const SweepProgress& progress = {});
+
+/// The case's scenario text with every relative file key made absolute against base_dir (and
+/// the working directory); its leading comment lines kept, every line where it was.
+std::string CaseScenarioText(const std::string& text, const std::string& base_dir);
 
 /// One row per case: case, each swept key's value, status ("ok"/"error"), error (always
 /// quoted), then every figure of figure_names ("{:.9g}"; blank when the case lacks it).
