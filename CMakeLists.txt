@@ -107,6 +107,18 @@ if(TIREWEAR_BUILD_TESTS)
     endif()
   endforeach()
 
+  # Every CSV the tool writes, read by pandas with default options (tests/check_csv_pandas.py;
+  # skipped, exit 77, where pandas is missing). Debian's interpreter first: python3-pandas
+  # installs there, while a python3 earlier on PATH (a virtualenv, pyenv) may lack it.
+  find_program(TIREWEAR_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(TIREWEAR_PYTHON3 NAMES python3)
+  if(TIREWEAR_PYTHON3)
+    add_test(NAME csv.pandas_reads_every_csv COMMAND ${TIREWEAR_PYTHON3}
+      ${CMAKE_SOURCE_DIR}/tests/check_csv_pandas.py $<TARGET_FILE:tirewear>)
+    set_tests_properties(csv.pandas_reads_every_csv PROPERTIES LABELS scenario
+      SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
+
   # The package order holds: tire/ cannot include sim/ (the compiler does not find the
   # header), while it can include common/ (the control case).
   set(order_flags -std=c++20 -fsyntax-only -I${CMAKE_BINARY_DIR}/include/tire

@@ -2,7 +2,8 @@
 # Installs the Debian packages tirewear needs, only those that are missing.
 set -euo pipefail
 packages=(git cmake ninja-build g++ clang-format libtomlplusplus-dev libcli11-dev libfmt-dev
-  nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev)
+  nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+  python3-pandas)  # python3-pandas: tests/check_csv_pandas.py reads every CSV the tool writes
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
