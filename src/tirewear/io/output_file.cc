@@ -234,6 +234,55 @@ std::vector<std::string> Components(const std::string& name) {
   }
 }
 
+/// Whether a run may replace the folder open at `fd` (which this call closes): it is empty,
+/// holds the marker, or holds only what runs of earlier versions wrote (summary.json,
+/// timeseries.csv, wear_profile.csv, sweep.csv, *_calibrated.toml, their "*.tmp.<pid>"
+/// leftovers, and case_<digits>/ folders of such files with scenario.toml), so that a results
+/// folder from before the marker is replaced while a folder of other files never is.
+bool Replaceable(int fd, const std::string& shown, int depth) {
+  DIR* d = ::fdopendir(fd);
+  if (d == nullptr) {
+    const int err = errno;
+    ::close(fd);
+    Fail("cannot read directory", shown, err);
+  }
+  auto digits = [](const std::string& s, std::size_t from) {
+    return s.size() > from && s.find_first_not_of("0123456789", from) == std::string::npos;
+  };
+  auto known_file = [&](std::string n) {
+    const std::size_t tmp = n.rfind(".tmp.");
+    if (tmp != std::string::npos && digits(n, tmp + 5)) n.resize(tmp);
+    const std::string cal = "_calibrated.toml";
+    return n == "summary.json" || n == "timeseries.csv" || n == "wear_profile.csv" ||
+           (depth == 0 && n == "sweep.csv") || (depth == 1 && n == "scenario.toml") ||
+           (depth == 0 && n.size() > cal.size() &&
+            n.compare(n.size() - cal.size(), cal.size(), cal) == 0);
+  };
+  bool marked = false, ok = true;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n == "." || n == "..") continue;
+    if (depth == 0 && n == kMarkerName) {
+      marked = true;
+      continue;
+    }
+    struct stat st {};
+    if (::fstatat(::dirfd(d), n.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) {
+      ok = false;
+      continue;
+    }
+    if (S_ISREG(st.st_mode) && known_file(n)) continue;
+    if (S_ISDIR(st.st_mode) && depth == 0 && n.rfind("case_", 0) == 0 && digits(n, 5)) {
+      const int sub =
+          ::openat(::dirfd(d), n.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+      if (sub >= 0 && Replaceable(sub, shown + "/" + n, 1)) continue;
+    }
+    ok = false;
+  }
+  ::closedir(d);
+  return marked || ok;
+}
+
 int Renameat2(int olddir, const char* oldname, int newdir, const char* newname, unsigned flags) {
   return static_cast<int>(::syscall(SYS_renameat2, olddir, oldname, newdir, newname, flags));
 }
@@ -275,25 +324,11 @@ struct ResultSet::State {
     const int fd =
         ::openat(parent.get(), place.name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) Fail("cannot open directory", target, errno);
-    DIR* d = ::fdopendir(fd);
-    if (d == nullptr) {
-      const int err = errno;
-      ::close(fd);
-      Fail("cannot read directory", target, err);
-    }
-    bool empty = true, marked = false;
-    while (const dirent* e = ::readdir(d)) {
-      const std::string n = e->d_name;
-      if (n == "." || n == "..") continue;
-      empty = false;
-      if (n == kMarkerName) marked = true;
-    }
-    ::closedir(d);
-    if (!empty && !marked) {
+    if (!Replaceable(fd, target, 0)) {
       throw std::runtime_error("result folder " + target +
                                " exists and is not a tirewear result set (no " + kMarkerName +
-                               " in it); it would be replaced as a whole, so remove it or choose "
-                               "another output folder");
+                               " in it, and files a run does not write); it would be replaced "
+                               "as a whole, so remove it or choose another output folder");
     }
     return true;
   }

@@ -19,8 +19,10 @@
 //
 // Refused (std::runtime_error naming the path): a target, lock or file name that is a symlink;
 // a target that exists but is not a directory; an existing non-empty directory that is not a
-// tirewear result set (it lacks the marker file kMarkerName, which every set holds), so that
-// `-o $HOME` cannot replace a folder of other files. Parent directories of the target are
+// tirewear result set (it lacks the marker file kMarkerName, which every set holds, and holds
+// files other than those earlier versions wrote: summary.json, timeseries.csv,
+// wear_profile.csv, sweep.csv, *_calibrated.toml, case_NNN/), so that `-o $HOME` cannot
+// replace a folder of other files. Parent directories of the target are
 // created when missing (and stay). The lock file is removed when the set is published or
 // abandoned; one left by a killed run is harmless (an flock dies with its process).
 

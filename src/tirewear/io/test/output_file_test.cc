@@ -259,6 +259,25 @@ TEST_F(OutputFile, AFolderThatIsNotAResultSetIsNotReplaced) {
   EXPECT_EQ(Tree(target_), WithMarker(new_));
 }
 
+// A results folder written before the marker existed holds only the names runs wrote (and the
+// "*.tmp.<pid>" leftovers of the old writer, issue 8): it is replaced; one more foreign file in
+// a case folder and it is not.
+TEST_F(OutputFile, AResultsFolderOfAnEarlierVersionIsReplaced) {
+  for (const char* f : {"summary.json", "timeseries.csv", "wear_profile.csv", "sweep.csv",
+                        "r25b_drum_calibrated.toml", "timeseries.csv.tmp.4242",
+                        "case_000/scenario.toml", "case_000/summary.json"}) {
+    fs::create_directories((target_ / f).parent_path());
+    std::ofstream(target_ / f) << "old\n";
+  }
+  fs::create_directories(target_ / "case_001");
+  std::ofstream(target_ / "case_001" / "notes.txt") << "mine\n";
+  EXPECT_THROW(Publish(target_, new_), std::runtime_error);
+  EXPECT_EQ(ReadFile(target_ / "case_001" / "notes.txt"), "mine\n");
+  fs::remove_all(target_ / "case_001");
+  Publish(target_, new_);
+  EXPECT_EQ(Tree(target_), WithMarker(new_));
+}
+
 TEST_F(OutputFile, AFileAtTheTargetIsNotReplaced) {
   std::ofstream(target_) << "a file\n";
   EXPECT_THROW(Publish(target_, new_), std::runtime_error);
