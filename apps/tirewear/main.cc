@@ -92,11 +92,11 @@ int RunCommand(const std::string& scenario_path, std::string output, bool dump) 
 int CalibrateCommand(const std::string& scenario_path, const std::string& phase, double mass_g,
                      bool projected, std::string write_path, std::string output) {
   sim::Scenario s = LoadScenario(scenario_path);
+  if (output.empty()) output = s.output.directory;
+  io::ResultSet set(output);  // the lock, taken before the calibration runs
   const jobs::CalibrationResult c = jobs::CalibrateWearCoefficient(
       &s, phase, mass_g * 1e-3, 1e-6,
       projected ? jobs::CalibrationTarget::kProjection : jobs::CalibrationTarget::kPhase);
-  if (output.empty()) output = s.output.directory;
-  io::ResultSet set(output);
   // The calibrated scenario goes into the result set when it lies in the output folder (the
   // default), else it is written on its own.
   const bool in_set = write_path.empty();
