@@ -106,9 +106,14 @@ TEST_F(OutputFile, PublishReplacesTheOldSetAsAWhole) {
 // left behind): before the exchange the old set is intact byte for byte, from the exchange on
 // the new one is complete. The next run succeeds and removes what the killed one left.
 TEST_F(OutputFile, KilledAtEachStageLeavesTheOldSetOrTheNewOne) {
-  const std::vector<std::string> stages = {
-      "locked", "temp_created", "file_written:a.csv", "file_written:case_000/b.csv",
-      "synced", "exchanged",    "old_removed"};
+  const std::vector<std::string> stages = {"locked",
+                                           "temp_created",
+                                           "file_written:a.csv",
+                                           "file_written:case_000/b.csv",
+                                           std::string("file_written:") + kMarkerName,
+                                           "synced",
+                                           "exchanged",
+                                           "old_removed"};
   for (std::size_t k = 0; k < stages.size(); ++k) {
     SCOPED_TRACE(stages[k]);
     fs::remove_all(target_);
