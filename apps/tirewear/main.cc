@@ -5,8 +5,9 @@
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
 //   tirewear --version | --help | SUBCOMMAND --help
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
-// Exit codes: 0 success, 1 runtime failure, 2 bad input or a usage error (the message names
-// file, line and key; a usage error prints the usage line).
+// Exit codes: 0 success, 1 runtime failure (also: another run holds the output folder's lock,
+// or an output path is a symlink), 2 bad input or a usage error (the message names file,
+// line and key; a usage error prints the usage line).
 // A sweep whose cases ran exits 0 even when some cases failed (their count on stderr).
 
 #include <fmt/format.h>
@@ -42,7 +43,8 @@ sim::Scenario LoadScenario(const std::string& path) {
                              std::string("<embedded ") + std::string(kDefaultScenarioName) + ">",
                              std::filesystem::current_path().string());
   }
-  return io::ReadScenarioFile(path);
+  // A sweep file runs its base case (io/sweep_file.h); a scenario runs itself.
+  return io::ReadRunnableScenario(path);
 }
 
 /// A progress line on stderr, only on a terminal and only once a run has taken 2 s: a bar, the
@@ -81,15 +83,17 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-/// Runs the scenario with a progress line and writes its result set into output.
-sim::RunResult RunWithProgress(const sim::Scenario& s, const std::string& output) {
+/// Runs the scenario with a progress line and publishes its result files as one set.
+sim::RunResult RunWithProgress(const sim::Scenario& s, io::ResultSet& set) {
+  const io::ResultOptions files = io::ResultOptionsFor(s);
   ProgressLine progress(s.output.progress);
   sim::RunOptions opt;
-  opt.record_timeseries = s.output.timeseries_rate > 0;
+  opt.record_timeseries = files.timeseries;
   opt.progress = [&](double f, const std::string& where) { progress(f, where); };
   sim::RunResult r = sim::RunScenario(s, opt);
   progress.Clear();
-  io::WriteResults(r, output);
+  io::AddResults(r, set, files);
+  set.Publish();
   return r;
 }
 
@@ -102,7 +106,8 @@ int RunCommand(const std::string& scenario_path, std::string output, bool dump,
     return 0;
   }
   if (output.empty()) output = s.output.directory;
-  const sim::RunResult r = RunWithProgress(s, output);
+  io::ResultSet set(output);  // the lock, taken now: a second run into `output` fails at once
+  const sim::RunResult r = RunWithProgress(s, set);
   std::cout << io::SummaryTable(r) << io::WarningSummary(r) << "results: " << output << "\n";
   return 0;
 }
@@ -112,19 +117,27 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
                      bool no_timeseries) {
   sim::Scenario s = LoadScenario(scenario_path);
   if (no_timeseries) s.output.timeseries_rate = 0.0;
+  if (output.empty()) output = s.output.directory;
+  io::ResultSet set(output);  // the lock, taken before the calibration runs
   const jobs::CalibrationResult c = jobs::CalibrateWearCoefficient(
       &s, phase, mass_g * 1e-3, 1e-6,
       projected ? jobs::CalibrationTarget::kProjection : jobs::CalibrationTarget::kPhase);
-  if (output.empty()) output = s.output.directory;
-  if (write_path.empty()) write_path = output + "/" + s.name + "_calibrated.toml";
-  io::WriteFileAtomic(write_path, io::WriteScenario(s));
+  // The calibrated scenario goes into the result set when it lies in the output folder (the
+  // default), else it is written on its own.
+  const bool in_set = write_path.empty();
+  if (in_set) write_path = output + "/" + s.name + "_calibrated.toml";
+  if (in_set) {
+    set.Add(s.name + "_calibrated.toml", io::WriteScenario(s));
+  } else {
+    io::WriteFileAtomic(write_path, io::WriteScenario(s));
+  }
   std::cout << "calibrated " << wear::WearLawName(s.corner.wear_law.kind)
             << " coefficient: " << fmt::format("{:.6g}", c.coefficient) << " (SI) after " << c.runs
             << " runs; " << (projected ? std::string("projection") : phase)
             << " predicted per tire " << fmt::format("{:.4f}", c.predicted_mass * 1e3)
             << " g (measured " << mass_g << " g)\n";
   std::cout << "calibrated scenario: " << write_path << "\n";
-  const sim::RunResult r = RunWithProgress(s, output);
+  const sim::RunResult r = RunWithProgress(s, set);
   std::cout << io::SummaryTable(r) << io::WarningSummary(r) << "results: " << output << "\n";
   return 0;
 }
