@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_set>
 #include <utility>
 
 #include "tirewear/common/units.h"
@@ -77,7 +78,21 @@ std::string KnownUnitsText() {
   return s;
 }
 
-// Parses a channel name; on failure returns false and sets *why (without naming the channel).
+bool IsNameChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+// A unit suffix as shown in a message: only name characters reach here (checked first), cut
+// to 20 characters so that a message never carries a long piece of a file.
+std::string SuffixText(std::string_view suffix) {
+  constexpr std::size_t kMax = 20;
+  std::string s = "'_";
+  s.append(suffix.substr(0, kMax));
+  if (suffix.size() > kMax) s.append("...");
+  s.append("'");
+  return s;
+}
+
 }  // namespace
 
 bool TryParseChannelUnit(std::string_view channel, ChannelUnit* out, std::string* why) {
@@ -91,6 +106,14 @@ bool TryParseChannelUnit(std::string_view channel, ChannelUnit* out, std::string
       return true;
     }
   }
+  // Names are made of letters, digits and '_' only, so any channel name that is shown in a
+  // message later (a missing channel, the available ones) cannot carry control bytes.
+  for (char c : channel) {
+    if (!IsNameChar(c)) {
+      *why = "a channel name may contain only letters, digits and '_'";
+      return false;
+    }
+  }
   const std::size_t underscore = channel.rfind('_');
   if (underscore == std::string_view::npos) {
     *why = "no unit suffix; " + KnownUnitsText();
@@ -101,13 +124,13 @@ bool TryParseChannelUnit(std::string_view channel, ChannelUnit* out, std::string
   for (const UnitEntry& u : kUnits) {
     if (u.suffix != suffix) continue;
     if (base.empty()) {
-      *why = "no quantity name before the unit suffix '_" + std::string(suffix) + "'";
+      *why = "no quantity name before the unit suffix " + SuffixText(suffix);
       return false;
     }
     *out = ChannelUnit{std::string(base), u.scale, u.offset, IsNonNegativeName(base)};
     return true;
   }
-  *why = "unknown unit suffix '_" + std::string(suffix) + "'; " + KnownUnitsText();
+  *why = "unknown unit suffix " + SuffixText(suffix) + "; " + KnownUnitsText();
   return false;
 }
 
@@ -146,14 +169,13 @@ Trace::Trace(std::vector<double> time, std::vector<std::string> names,
                                   std::to_string(i) + ")");
     }
   }
+  std::unordered_set<std::string> seen;  // one pass: a header of many columns stays linear
   for (std::size_t c = 0; c < names_.size(); ++c) {
     if (names_[c].empty()) {
       throw std::invalid_argument(where + "channel " + std::to_string(c) + " has an empty name");
     }
-    for (std::size_t d = 0; d < c; ++d) {
-      if (names_[d] == names_[c]) {
-        throw std::invalid_argument(where + "duplicate channel '" + names_[c] + "'");
-      }
+    if (!seen.insert(names_[c]).second) {
+      throw std::invalid_argument(where + "duplicate channel '" + names_[c] + "'");
     }
     if (channels_[c].size() != time_.size()) {
       throw std::invalid_argument(where + "channel '" + names_[c] + "' has " +

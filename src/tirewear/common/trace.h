@@ -24,9 +24,10 @@ namespace tirewear::common {
 /// _km (m), _pct (-> fraction), _rpm (rad/s), _rads (rad/s), and none (dimensionless `slip`).
 /// The SI name is the name without its last `_suffix` (slip_angle_deg -> slip_angle). Suffixes
 /// are lower case. Dimensionless channels are accepted only by the exact names slip,
-/// slip_ratio, kappa and mu (no `_1` suffix: it would clash with indices such as delta_1).
-/// non_negative holds when the SI name is, or ends in `_` followed by, one of the words speed,
-/// load, pressure, distance or time (wheel_speed_rpm yes, fy_n and slip_angle_deg no).
+/// slip_ratio, kappa and mu; a name may contain only letters, digits and '_' (no `_1` suffix: it
+/// would clash with indices such as delta_1). non_negative holds when the SI name is, or ends in
+/// `_` followed by, one of the words speed, load, pressure, distance or time (wheel_speed_rpm yes,
+/// fy_n and slip_angle_deg no).
 struct ChannelUnit {
   std::string si_name;  ///< channel name with the SI unit (e.g. "speed" for speed_kmh)
   double scale = 1.0;   ///< SI = scale * value + offset

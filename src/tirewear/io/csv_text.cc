@@ -2,23 +2,20 @@
 
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
-#include "tirewear/io/errors.h"
+#include "tirewear/io/input_file.h"
 
 namespace tirewear::io {
 namespace {
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
-// `prefix` + `field` + "'" (appends only: GCC 12 at -O3 warns falsely, -Wrestrict, on chains
-// of operator+).
+// `prefix` + the field made safe (SafeToken) + "'" (appends only: GCC 12 at -O3 warns falsely,
+// -Wrestrict, on chains of operator+).
 std::string QuoteField(std::string_view prefix, std::string_view field) {
   std::string s(prefix);
-  s.append(field).append("'");
+  s.append(SafeToken(field)).append("'");
   return s;
 }
 
@@ -86,22 +83,6 @@ bool CsvLines::Next() {
   }
   line_ = {};
   return false;
-}
-
-std::string ReadCsvFile(const std::string& path, std::string_view not_found,
-                        std::string_view is_directory) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw InputError(path, 0, "", std::string(not_found));
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(path, 0, "", std::string(is_directory));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "", "error while reading the file");
-  return buffer.str();
 }
 
 }  // namespace tirewear::io

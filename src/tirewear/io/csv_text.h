@@ -1,7 +1,8 @@
 #pragma once
 // Text helpers shared by the CSV readers (io/trace.h and io/road_file.h): walking the lines of a
 // file, splitting a line into trimmed fields, parsing a field as a number, and reading a file
-// whole. Messages are the readers' own: they are part of what the tests check.
+// whole (io/input_file.h reads the file). Messages are the readers' own: they are part of what the
+// tests check.
 
 #include <cstddef>
 #include <string>
@@ -17,7 +18,8 @@ std::string_view Trim(std::string_view s);
 std::vector<std::string_view> SplitFields(std::string_view line);
 
 /// Parses a whole field as a finite double (a leading '+' is accepted); on failure returns false
-/// and sets *why, e.g. "expected a number, got 'abc'".
+/// and sets *why, e.g. "expected a number, got 'abc'" (the field escaped and cut to 40 bytes by
+/// io::SafeToken: a message never shows more of a file than that).
 bool ParseNumber(std::string_view field, double* value, std::string* why);
 
 /// The data lines of a CSV text: a UTF-8 byte-order mark is skipped, each line is trimmed, and
@@ -41,10 +43,5 @@ class CsvLines {
   std::string_view line_;
   int number_ = 0;
 };
-
-/// The contents of the file at `path`; throws InputError (line 0) with `not_found` when there is
-/// no such file, `is_directory` when it is a directory, or when it cannot be opened or read.
-std::string ReadCsvFile(const std::string& path, std::string_view not_found,
-                        std::string_view is_directory);
 
 }  // namespace tirewear::io

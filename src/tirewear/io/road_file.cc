@@ -11,6 +11,7 @@
 
 #include "tirewear/io/csv_text.h"
 #include "tirewear/io/errors.h"
+#include "tirewear/io/input_file.h"
 
 namespace tirewear::io {
 namespace {
@@ -50,14 +51,16 @@ road::RoadProfile ParseRoadCsv(std::string_view text, const std::string& source)
                            Cat({"header has ", std::to_string(fields.size()),
                                 " columns, expected exactly ", kHeader}));
         }
+        // The header is named by position, never quoted: a file that is not a road profile
+        // (say, /etc/passwd) must not have its first line shown.
         if (fields[col] != kColumns[col]) {
-          throw InputError(source, line_number, std::string(fields[col]),
-                           Cat({ColumnText(col), "expected header ", kHeader, " (column name '",
-                                kColumns[col], "'), got '", fields[col], "'"}));
+          throw InputError(source, line_number, "",
+                           Cat({"column ", std::to_string(col + 1), " of the header: expected '",
+                                kColumns[col], "' (the header is exactly ", kHeader, ")"}));
         }
       }
       if (fields.size() != kColumns.size()) {
-        throw InputError(source, line_number, std::string(fields[kColumns.size()]),
+        throw InputError(source, line_number, "",
                          Cat({"header has ", std::to_string(fields.size()),
                               " columns, expected exactly ", kHeader}));
       }
@@ -78,8 +81,8 @@ road::RoadProfile ParseRoadCsv(std::string_view text, const std::string& source)
     }
     if (!distance.empty() && !(values[0] > distance.back())) {
       throw InputError(source, line_number, std::string(kColumns[0]),
-                       Cat({ColumnText(0), "distance must increase strictly: ", fields[0],
-                            " after ", previous_distance}));
+                       Cat({ColumnText(0), "distance must increase strictly: ",
+                            SafeToken(fields[0]), " after ", SafeToken(previous_distance)}));
     }
     previous_distance = fields[0];
     distance.push_back(values[0]);
@@ -105,11 +108,12 @@ road::RoadProfile ParseRoadCsv(std::string_view text, const std::string& source)
   }
 }
 
-road::RoadProfile ReadRoadCsv(const std::string& path) {
-  return ParseRoadCsv(
-      ReadCsvFile(path, Cat({"file not found: expected a road profile CSV (", kHeader, ")"}),
-                  "is a directory: expected a road profile CSV file"),
-      path);
+road::RoadProfile ReadRoadCsv(const std::string& path, const std::string& key) {
+  static constexpr InputFileKind kRoad{
+      "a road profile CSV (distance_m,left_mm,right_mm)",
+      "file not found: expected a road profile CSV (distance_m,left_mm,right_mm)",
+      kCsvFileLimitBytes};
+  return ParseRoadCsv(ReadInputFile(path, key, kRoad), path);
 }
 
 }  // namespace tirewear::io

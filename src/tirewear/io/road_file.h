@@ -13,8 +13,9 @@
 //
 // Errors are io::InputError (io/errors.h) naming the file, the line and the column:
 //   "road.csv:7: key 'left_mm': column 2: expected a number, got 'abc'"
-// for an empty file, a wrong header, a row with the wrong number of fields, a field that is not
-// a finite number (parsed with std::from_chars: no locale), and a non-increasing distance.
+// for an empty file, a wrong header (named by position, never quoted), a row with the wrong number
+// of fields, a field that is not a finite number (parsed with std::from_chars: no locale), and a
+// non-increasing distance.
 
 #include <string>
 #include <string_view>
@@ -23,8 +24,10 @@
 
 namespace tirewear::io {
 
-/// Reads a road profile CSV. Throws io::InputError naming the file, line and column.
-road::RoadProfile ReadRoadCsv(const std::string& path);
+/// Reads a road profile CSV (io::ReadInputFile: a regular file of at most kCsvFileLimitBytes).
+/// `key` is the scenario key that named it ("road.file"), "" when none. Throws io::InputError
+/// naming the file, line and column.
+road::RoadProfile ReadRoadCsv(const std::string& path, const std::string& key = "");
 /// Parses CSV text; `source` names it in messages (and becomes the profile's source).
 road::RoadProfile ParseRoadCsv(std::string_view text, const std::string& source);
 

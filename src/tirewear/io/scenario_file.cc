@@ -724,22 +724,27 @@ void ValidateModels(const Scenario& s) {
 /// Reads every file the scenario names, once, into the scenario (the simulation opens none).
 void LoadFiles(Scenario& s) {
   for (auto& p : s.phases) {
-    if (!p.trace_file.empty()) p.trace = ReadTraceCsv(p.trace_file);
+    if (!p.trace_file.empty()) {
+      p.trace =
+          ReadTraceCsv(p.trace_file, fmt::format("phase[{}].trace_file", &p - s.phases.data()));
+    }
   }
   if (s.corner.temperature_from_trace) {
-    s.corner.temperature_trace = ReadTraceCsv(s.corner.temperature_trace_file);
+    s.corner.temperature_trace =
+        ReadTraceCsv(s.corner.temperature_trace_file, "thermal.trace_file");
     if (!s.corner.temperature_trace.HasChannel("temperature")) {
       throw InputError(s.corner.temperature_trace_file, 0, "thermal.trace_file",
                        "expected a column temperature_c (or temperature_k) in the trace");
     }
   }
   if (s.rig.type == RigType::kMultiAxle) {
-    const vehicle::VehicleSpec v = ReadVehicleFile(s.rig.multi_axle.file);
+    const vehicle::VehicleSpec v = ReadVehicleFile(s.rig.multi_axle.file, "vehicle.file");
     s.rig.multi_axle.vehicle = v.params;
     s.rig.multi_axle.steering_ratio = v.steering_ratio;
   }
   if (s.rig.road.type == RoadType::kCsv) {
-    s.rig.road.measured = std::make_shared<const road::RoadProfile>(ReadRoadCsv(s.rig.road.file));
+    s.rig.road.measured =
+        std::make_shared<const road::RoadProfile>(ReadRoadCsv(s.rig.road.file, "road.file"));
   }
 }
 

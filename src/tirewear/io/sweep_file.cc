@@ -390,14 +390,9 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
       throw InputError(source, LineOf(*b), "sweep.base", "expected a scenario file name");
     }
     const std::string file = (std::filesystem::path(base_dir) / path->get()).string();
-    try {
-      base = toml::parse_file(file);
-    } catch (const toml::parse_error& e) {
-      throw InputError(file, static_cast<int>(e.source().begin.line), "",
-                       fmt::format("malformed TOML: {}", e.description()));
-    } catch (const std::exception&) {
-      throw InputError(source, LineOf(*b), "sweep.base", "cannot read scenario file " + file);
-    }
+    // The safe reader (a regular file within the TOML size limit); its errors name the base
+    // file and the key sweep.base, a syntax error the base file's line.
+    base = ParseToml(ReadScenarioText(file, "sweep.base"), file);
     for (const auto& [k, v] : root) {
       if (k.str() == "sweep") continue;
       auto* into = base.get_as<toml::table>(k.str());

@@ -2,10 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "tirewear/io/errors.h"
+#include "tirewear/io/input_file.h"
 
 namespace tirewear::io {
 
@@ -41,16 +39,14 @@ toml::table ParseToml(std::string_view text, const std::string& source) {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source, static_cast<int>(e.source().begin.line), "",
-                     fmt::format("malformed TOML: {}", e.description()));
+                     fmt::format("malformed TOML: {}", SafeToken(e.description(), 200)));
   }
 }
 
-std::string ReadScenarioText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string ReadScenarioText(const std::string& path, const std::string& key) {
+  static constexpr InputFileKind kScenario{"a scenario file (TOML)", "cannot open scenario file",
+                                           kTomlFileLimitBytes};
+  return ReadInputFile(path, key, kScenario);
 }
 
 }  // namespace tirewear::io

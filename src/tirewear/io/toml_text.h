@@ -21,11 +21,14 @@ std::string TypeName(const toml::node& n);
 std::string Quoted(const std::string& s);
 
 /// Parses `text` as TOML; a syntax error throws InputError(source, its line, "",
-/// "malformed TOML: ...").
+/// "malformed TOML: ..."). toml++'s description keeps its words, but any control or non-ASCII
+/// byte it quotes from the text is escaped (io::SafeToken) and it is cut to 200 bytes.
 toml::table ParseToml(std::string_view text, const std::string& source);
 
-/// The contents of the scenario (or sweep) file at `path`; throws InputError "cannot open
-/// scenario file" when it cannot be opened.
-std::string ReadScenarioText(const std::string& path);
+/// The contents of the scenario (or sweep) file at `path`, read by io::ReadInputFile (a
+/// regular file of at most kTomlFileLimitBytes); `key` names the key that named the file
+/// ("sweep.base"), "" for a file named on the command line. Throws InputError "cannot open
+/// scenario file" when there is no such file, and ReadInputFile's errors otherwise.
+std::string ReadScenarioText(const std::string& path, const std::string& key = "");
 
 }  // namespace tirewear::io

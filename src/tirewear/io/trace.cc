@@ -5,30 +5,30 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "tirewear/common/units.h"
 #include "tirewear/common/validate.h"
 #include "tirewear/io/csv_text.h"
 #include "tirewear/io/errors.h"
+#include "tirewear/io/input_file.h"
 
 namespace tirewear::io {
-namespace {
-
-using common::FormatNumber;
-using common::JoinNames;
-
-}  // namespace
 
 Trace ParseTraceCsv(std::string_view text, const std::string& source) {
   std::vector<std::string> raw_names;  // header names as written, time_s first
   std::vector<ChannelUnit> units;      // parsed units, time first
+  // SI name -> column index (from 0), to find a repeated channel in one pass.
+  std::unordered_map<std::string, std::size_t> column_of;
   int header_line = 0;
   std::vector<double> time;
   std::vector<std::vector<double>> channels;
   std::string_view previous_time_text;
   std::string why;
 
+  // Messages never quote the file beyond a channel name or field made safe by SafeToken;
+  // a header that is not a trace (say, the first line of /etc/passwd) is named by position.
   CsvLines lines(text);
   while (lines.Next()) {
     const int line_number = lines.number();
@@ -36,9 +36,9 @@ Trace ParseTraceCsv(std::string_view text, const std::string& source) {
     if (header_line == 0) {
       header_line = line_number;
       if (fields.front() != "time_s") {
-        throw InputError(source, line_number, std::string(fields.front()),
-                         "expected the first column to be time_s (time in seconds), got '" +
-                             std::string(fields.front()) + "'");
+        throw InputError(source, line_number, "",
+                         "column 1 of the header: expected time_s (time in seconds), as in "
+                         "time_s,speed_kmh");
       }
       if (fields.size() < 2) {
         throw InputError(source, line_number, "",
@@ -47,18 +47,16 @@ Trace ParseTraceCsv(std::string_view text, const std::string& source) {
       }
       for (std::size_t col = 0; col < fields.size(); ++col) {
         const std::string name(fields[col]);
+        const std::string column = "column " + std::to_string(col + 1) + " of the header";
         ChannelUnit unit;
         if (!TryParseChannelUnit(name, &unit, &why)) {
-          throw InputError(source, line_number, name,
-                           "column " + std::to_string(col + 1) + ": " + why);
+          throw InputError(source, line_number, "", column + ": " + why);
         }
-        for (std::size_t prev = 0; prev < units.size(); ++prev) {
-          if (units[prev].si_name == unit.si_name) {
-            throw InputError(source, line_number, name,
-                             "duplicate channel '" + unit.si_name + "': column " +
-                                 std::to_string(col + 1) + " repeats column " +
-                                 std::to_string(prev + 1) + " (" + raw_names[prev] + ")");
-          }
+        const auto [it, inserted] = column_of.emplace(unit.si_name, col);
+        if (!inserted) {
+          throw InputError(source, line_number, "",
+                           column + " repeats column " + std::to_string(it->second + 1) +
+                               ": duplicate channel '" + SafeToken(unit.si_name) + "'");
         }
         raw_names.push_back(name);
         units.push_back(std::move(unit));
@@ -71,24 +69,31 @@ Trace ParseTraceCsv(std::string_view text, const std::string& source) {
       throw InputError(source, line_number, "",
                        "expected " + std::to_string(units.size()) +
                            " fields as in the header on line " + std::to_string(header_line) +
-                           " (" + JoinNames(raw_names) + "), got " + std::to_string(fields.size()));
+                           ", got " + std::to_string(fields.size()));
     }
     for (std::size_t col = 0; col < fields.size(); ++col) {
+      const std::string key = SafeToken(raw_names[col]);
+      const std::string column = "column " + std::to_string(col + 1) + ": ";
       double value = 0.0;
       if (!ParseNumber(fields[col], &value, &why)) {
-        throw InputError(source, line_number, raw_names[col], why);
+        throw InputError(source, line_number, key, column + why);
       }
       const ChannelUnit& unit = units[col];
       const double si = unit.scale * value + unit.offset;
+      if (!std::isfinite(si)) {
+        throw InputError(
+            source, line_number, key,
+            column + "expected a value whose SI value is finite, got " + SafeToken(fields[col]));
+      }
       if (unit.non_negative && si < 0.0) {
-        throw InputError(source, line_number, raw_names[col],
-                         "expected a non-negative value, got " + std::string(fields[col]));
+        throw InputError(source, line_number, key,
+                         column + "expected a non-negative value, got " + SafeToken(fields[col]));
       }
       if (col == 0) {
         if (!time.empty() && !(si > time.back())) {
-          throw InputError(source, line_number, raw_names[0],
-                           "time must increase strictly: " + std::string(fields[0]) + " after " +
-                               std::string(previous_time_text));
+          throw InputError(source, line_number, key,
+                           column + "time must increase strictly: " + SafeToken(fields[0]) +
+                               " after " + SafeToken(previous_time_text));
         }
         time.push_back(si);
         previous_time_text = fields[0];
@@ -112,9 +117,10 @@ Trace ParseTraceCsv(std::string_view text, const std::string& source) {
   return Trace(std::move(time), std::move(names), std::move(channels), source);
 }
 
-Trace ReadTraceCsv(const std::string& path) {
-  return ParseTraceCsv(ReadCsvFile(path, "file not found: expected a CSV trace (time_s,...)",
-                                   "is a directory: expected a CSV trace file"),
-                       path);
+Trace ReadTraceCsv(const std::string& path, const std::string& key) {
+  static constexpr InputFileKind kTrace{"a CSV trace (time_s,...)",
+                                        "file not found: expected a CSV trace (time_s,...)",
+                                        kCsvFileLimitBytes};
+  return ParseTraceCsv(ReadInputFile(path, key, kTrace), path);
 }
 }  // namespace tirewear::io

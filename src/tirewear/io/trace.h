@@ -7,7 +7,10 @@
 // unit suffix of the channel name (common::ChannelUnit). Errors name the file, the line, the
 // channel and what was expected: an empty file, a header without time_s, a row with the wrong
 // number of fields, a non-numeric, NaN or infinite value, a non-increasing time, or a negative
-// value in a channel that cannot be negative (speed, load, pressure, distance, time).
+// value in a channel that cannot be negative (speed, load, pressure, distance, time). Header
+// errors name the column by position ("column 3 of the header"); a channel name or field
+// shown in a message is escaped and cut to 40 bytes (io::SafeToken), and a first line that is
+// not a trace header is not quoted at all.
 
 #include <string>
 #include <string_view>
@@ -22,8 +25,10 @@ using common::ParseChannelUnit;
 using common::ProfileSegment;
 using common::Trace;
 
-/// Reads a CSV trace. Throws io::InputError (see io/errors.h) naming file, line and channel.
-Trace ReadTraceCsv(const std::string& path);
+/// Reads a CSV trace (io::ReadInputFile: a regular file of at most kCsvFileLimitBytes). `key`
+/// is the scenario key that named it ("phase[0].trace_file"), "" when none. Throws
+/// io::InputError (see io/errors.h) naming file, line, column and channel.
+Trace ReadTraceCsv(const std::string& path, const std::string& key = "");
 /// Parses CSV text; `source` names it in messages.
 Trace ParseTraceCsv(std::string_view text, const std::string& source);
 

@@ -21,6 +21,7 @@
 
 #include "tirewear/common/units.h"
 #include "tirewear/io/errors.h"
+#include "tirewear/io/input_file.h"
 #include "tirewear/io/toml_text.h"
 #include "tirewear/io/value_check.h"
 
@@ -601,12 +602,10 @@ void CheckAllOrNone(const std::string& file, const std::vector<AxleKeys>& keys, 
   }
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open vehicle file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string ReadText(const std::string& path, const std::string& key) {
+  static constexpr InputFileKind kVehicle{"a vehicle file (TOML)", "cannot open vehicle file",
+                                          kTomlFileLimitBytes};
+  return ReadInputFile(path, key, kVehicle);
 }
 
 }  // namespace
@@ -770,6 +769,8 @@ VehicleSpec ParseVehicle(std::string_view text, const std::string& source) {
   return spec;
 }
 
-VehicleSpec ReadVehicleFile(const std::string& path) { return ParseVehicle(ReadText(path), path); }
+VehicleSpec ReadVehicleFile(const std::string& path, const std::string& key) {
+  return ParseVehicle(ReadText(path, key), path);
+}
 
 }  // namespace tirewear::io

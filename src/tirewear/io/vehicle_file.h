@@ -73,8 +73,10 @@ namespace tirewear::io {
 /// "<source>:<line>: key '<key>': <what was expected>, got <what was found>".
 vehicle::VehicleSpec ParseVehicle(std::string_view text, const std::string& source);
 
-/// Reads the vehicle file at `path` (ParseVehicle with source = path); throws InputError
-/// "<path>: cannot open vehicle file" when it cannot be read.
-vehicle::VehicleSpec ReadVehicleFile(const std::string& path);
+/// Reads the vehicle file at `path` (ParseVehicle with source = path) by io::ReadInputFile (a
+/// regular file of at most kTomlFileLimitBytes); `key` is the scenario key that named it
+/// ("vehicle.file"), "" when none. Throws InputError "<path>: cannot open vehicle file" when
+/// there is no such file, and ReadInputFile's errors otherwise.
+vehicle::VehicleSpec ReadVehicleFile(const std::string& path, const std::string& key = "");
 
 }  // namespace tirewear::io

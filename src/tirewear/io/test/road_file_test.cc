@@ -76,18 +76,20 @@ TEST(ParseRoadCsvTest, EmptyFileIsAnError) {
   EXPECT_THAT(CsvError("# only a comment\n\n"), HasSubstr("empty file"));
 }
 
+// The header is named by position and never quoted (issue 8: a message never quotes another
+// file's content).
 TEST(ParseRoadCsvTest, WrongHeaderNamesTheColumn) {
-  EXPECT_THAT(
-      CsvError("distance_m,left_m,right_mm\n0,0,0\n1,0,0\n"),
-      AllOf(StartsWith("bad.csv:1: key 'left_m': column 2: "),
-            HasSubstr("expected header distance_m,left_mm,right_mm"), HasSubstr("got 'left_m'")));
+  EXPECT_EQ(CsvError("distance_m,left_m,right_mm\n0,0,0\n1,0,0\n"),
+            "bad.csv:1: column 2 of the header: expected 'left_mm' (the header is exactly "
+            "distance_m,left_mm,right_mm)");
   EXPECT_THAT(CsvError("# units!\ntime_s,speed_kmh\n"),
-              AllOf(StartsWith("bad.csv:2: key 'time_s': column 1: "),
-                    HasSubstr("(column name 'distance_m')")));
+              AllOf(StartsWith("bad.csv:2: column 1 of the header: expected 'distance_m'"),
+                    Not(HasSubstr("time_s"))));
   EXPECT_THAT(CsvError("distance_m,left_mm\n"),
               AllOf(StartsWith("bad.csv:1: "), HasSubstr("header has 2 columns")));
   EXPECT_THAT(CsvError("distance_m,left_mm,right_mm,slope_pct\n"),
-              AllOf(StartsWith("bad.csv:1: key 'slope_pct': "), HasSubstr("header has 4 columns")));
+              AllOf(StartsWith("bad.csv:1: "), HasSubstr("header has 4 columns"),
+                    Not(HasSubstr("slope_pct"))));
 }
 
 TEST(ParseRoadCsvTest, WrongFieldCountNamesTheLine) {

@@ -275,27 +275,28 @@ TEST(ParseTraceCsvTest, EmptyFile) {
 }
 
 TEST(ParseTraceCsvTest, HeaderMustStartWithTime) {
-  EXPECT_THAT(CsvError("# c\nspeed_kmh,time_s\n0,0\n1,1\n"),
-              AllOf(StartsWith("bad.csv:2: "), HasSubstr("key 'speed_kmh'"),
-                    HasSubstr("expected the first column to be time_s")));
+  // Named by position, not quoted (issue 8: a message never quotes another file's content).
+  EXPECT_EQ(CsvError("# c\nspeed_kmh,time_s\n0,0\n1,1\n"),
+            "bad.csv:2: column 1 of the header: expected time_s (time in seconds), as in "
+            "time_s,speed_kmh");
   EXPECT_THAT(CsvError("time_s\n0\n1\n"),
               AllOf(StartsWith("bad.csv:1: "), HasSubstr("expected at least one channel")));
 }
 
 TEST(ParseTraceCsvTest, DuplicateChannel) {
   // speed_ms and speed_kmh both give "speed".
-  EXPECT_THAT(
-      CsvError("time_s,speed_kmh,speed_ms\n0,0,0\n1,1,1\n"),
-      AllOf(StartsWith("bad.csv:1: "), HasSubstr("key 'speed_ms'"),
-            HasSubstr("duplicate channel 'speed'"), HasSubstr("column 3 repeats column 2")));
+  EXPECT_THAT(CsvError("time_s,speed_kmh,speed_ms\n0,0,0\n1,1,1\n"),
+              AllOf(StartsWith("bad.csv:1: "), HasSubstr("column 3 of the header repeats column 2"),
+                    HasSubstr("duplicate channel 'speed'")));
 }
 
 TEST(ParseTraceCsvTest, UnknownUnitSuffix) {
   EXPECT_THAT(CsvError("time_s,speed_mph\n0,0\n1,1\n"),
-              AllOf(StartsWith("bad.csv:1: "), HasSubstr("key 'speed_mph'"),
+              AllOf(StartsWith("bad.csv:1: column 2 of the header: "),
                     HasSubstr("unknown unit suffix '_mph'"), HasSubstr("_kmh")));
-  EXPECT_THAT(CsvError("time_s,speed_kmh,\n0,0,\n1,1,\n"),
-              AllOf(StartsWith("bad.csv:1: "), HasSubstr("column 3: empty channel name")));
+  EXPECT_THAT(
+      CsvError("time_s,speed_kmh,\n0,0,\n1,1,\n"),
+      AllOf(StartsWith("bad.csv:1: "), HasSubstr("column 3 of the header: empty channel name")));
 }
 
 TEST(ParseTraceCsvTest, WrongNumberOfFields) {
