@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TIREWEAR_WERROR "Treat warnings as errors" OFF)
 option(TIREWEAR_BUILD_TESTS "Build unit tests" ON)
 option(TIREWEAR_BUILD_BENCH "Build Google Benchmark programs" ON)
+# libFuzzer targets (fuzz/, README "Fuzzing"): needs clang; the preset `fuzz` sets the compiler
+# and compiles every library with -fsanitize=fuzzer-no-link,address,undefined.
+option(TIREWEAR_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 # Data from other projects (drive cycles, .tir files, reference outputs) is never copied into
 # the repository: tests that need it read it from this directory, overridden at run time by
 # the environment variable TIREWEAR_DATA_DIR, and skip (saying so) where it is absent.
@@ -118,6 +121,32 @@ if(TIREWEAR_BUILD_TESTS)
   add_test(NAME package_order.downward_include_compiles COMMAND ${CMAKE_CXX_COMPILER}
     ${order_flags} ${CMAKE_SOURCE_DIR}/cmake/package_order/downward_include.cc)
   set_tests_properties(package_order.downward_include_compiles PROPERTIES LABELS unit)
+endif()
+
+# The reader fuzz targets (fuzz/*_fuzz.cc). Each is built twice where asked: as a libFuzzer
+# program (TIREWEAR_FUZZ, clang) and, with tests, as a replay program (fuzz/replay_main.cc, no
+# libFuzzer, any compiler) that the ctest fuzz_replay.<target> runs over the committed seed
+# corpus fuzz/corpus/<target>/ -- so the corpus also runs in the GCC release and asan builds.
+set(TIREWEAR_FUZZ_TARGETS scenario sweep vehicle trace road)
+if(TIREWEAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TIREWEAR_FUZZ needs clang (libFuzzer); use the preset fuzz")
+  endif()
+  foreach(target ${TIREWEAR_FUZZ_TARGETS})
+    add_executable(fuzz_${target} fuzz/${target}_fuzz.cc)
+    target_link_libraries(fuzz_${target} PRIVATE tirewear_io tirewear_warnings)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
+if(TIREWEAR_BUILD_TESTS)
+  foreach(target ${TIREWEAR_FUZZ_TARGETS})
+    add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cc fuzz/replay_main.cc)
+    target_link_libraries(fuzz_replay_${target} PRIVATE tirewear_io tirewear_warnings)
+    add_test(NAME fuzz_replay.${target} COMMAND fuzz_replay_${target}
+      ${CMAKE_SOURCE_DIR}/fuzz/corpus/${target})
+    set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS unit TIMEOUT 300)
+  endforeach()
 endif()
 
 if(TIREWEAR_BUILD_BENCH)

@@ -1,0 +1,38 @@
+#pragma once
+// Shared by the libFuzzer targets in fuzz/ (README "Fuzzing"): each target feeds the bytes to
+// one reader, treats InputError as the expected answer to bad input and lets anything else
+// (another exception, a sanitizer report, a leak) crash the process, which libFuzzer reports.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace tirewear::fuzz {
+
+/// The bytes as text (a reader takes std::string_view).
+inline std::string_view Text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+/// An empty directory made once per process (mkdtemp under $TMPDIR or /tmp) that relative
+/// file keys resolve against, so that a trace_file, vehicle.file or sweep.base in the input
+/// names a missing file and fails cleanly. Removed at exit.
+inline const std::string& EmptyDir() {
+  static const std::string dir = [] {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern =
+        std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/tirewear_fuzz_XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(EmptyDir(), ec);
+    });
+    return pattern;
+  }();
+  return dir;
+}
+
+}  // namespace tirewear::fuzz
