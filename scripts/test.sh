@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs missing packages, checks formatting, builds with warnings as errors and runs every
 # test; then builds the address+undefined sanitizer preset and runs the unit tests under it
-# (the long scenario tests, label "scenario", run in the release build only).
+# (the long scenario tests, label "scenario", run in the release build only); then builds the
+# libFuzzer targets with clang and runs each for a fixed number of inputs (TIREWEAR_SKIP_FUZZ=1
+# skips that stage, TIREWEAR_FUZZ_RUNS sets the number).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
@@ -35,5 +37,32 @@ if [ "${TIREWEAR_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs" -LE scenario
+fi
+if [ "${TIREWEAR_SKIP_FUZZ:-0}" != "1" ]; then
+  # libFuzzer on the readers (README "Fuzzing"): clang build with address+undefined (clang's
+  # undefined includes float-cast-overflow), each target a fixed number of runs from a fixed
+  # seed over its committed corpus, so the stage cannot flake. Any crash, leak or sanitizer
+  # report makes libFuzzer exit non-zero and fails the script. New inputs go to a scratch
+  # corpus (the first directory), never into fuzz/corpus/.
+  fuzz_runs=${TIREWEAR_FUZZ_RUNS:-4000}
+  echo "== fuzz: clang libFuzzer build, each reader target -seed=1 -runs=$fuzz_runs"
+  fuzz_start=$(date +%s)
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$jobs"
+  fuzz_work=$(mktemp -d)
+  for target in scenario sweep vehicle trace road; do
+    mkdir -p "$fuzz_work/$target"
+    if ! build/fuzz/fuzz_$target -seed=1 -runs="$fuzz_runs" -max_len=8192 -timeout=60 \
+      -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$fuzz_work/$target-" \
+      "$fuzz_work/$target" "fuzz/corpus/$target" >"$fuzz_work/$target.log" 2>&1; then
+      tail -n 60 "$fuzz_work/$target.log"
+      echo "fuzz target $target failed; its log and crashing input are in $fuzz_work"
+      exit 1
+    fi
+    grep -E "^stat::number_of_executed_units|^Done" "$fuzz_work/$target.log" | tr '\n' ' '
+    echo "($target)"
+  done
+  rm -rf "$fuzz_work"
+  echo "fuzz stage: $(($(date +%s) - fuzz_start)) s including the build"
 fi
 echo "== all tests passed"
