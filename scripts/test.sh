@@ -44,7 +44,7 @@ if [ "${TIREWEAR_SKIP_FUZZ:-0}" != "1" ]; then
   # seed over its committed corpus, so the stage cannot flake. Any crash, leak or sanitizer
   # report makes libFuzzer exit non-zero and fails the script. New inputs go to a scratch
   # corpus (the first directory), never into fuzz/corpus/.
-  fuzz_runs=${TIREWEAR_FUZZ_RUNS:-4000}
+  fuzz_runs=${TIREWEAR_FUZZ_RUNS:-10000}
   echo "== fuzz: clang libFuzzer build, each reader target -seed=1 -runs=$fuzz_runs"
   fuzz_start=$(date +%s)
   cmake --preset fuzz >/dev/null
