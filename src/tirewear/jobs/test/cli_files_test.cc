@@ -13,49 +13,19 @@
 #include <fstream>
 #include <string>
 
-#ifndef TIREWEAR_BINARY
-#define TIREWEAR_BINARY "tirewear"
-#endif
+#include "cli_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using tirewear::cli_test::Outcome;
+using tirewear::cli_test::ReadFile;
+using tirewear::cli_test::Tirewear;
 
-struct Outcome {
-  int status = 0;
-  std::string output;  // stdout and stderr together
-};
-
-// Copied from cli_test.cc (Tirewear()), with the hang guard added.
-Outcome Tirewear(const std::string& args) {
-  const std::string cmd = "timeout 120 " + std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
-  const int st = pclose(pipe);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
-
-class CliFiles : public ::testing::Test {
+class CliFiles : public tirewear::cli_test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tirewear_cli_files_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   fs::path Fifo(const std::string& name) {
     const fs::path p = dir_ / name;
     EXPECT_EQ(::mkfifo(p.c_str(), 0600), 0);
@@ -65,30 +35,11 @@ class CliFiles : public ::testing::Test {
   static std::string Scenario(const std::string& trace) {
     return R"([scenario]
 name = "cli_files"
-[tire]
-unloaded_radius_mm = 300.0
-tread_width_mm = 200.0
-tread_depth_mm = 8.0
-tread_density_kg_m3 = 1150.0
-vertical_stiffness_base_n_per_mm = 250.0
-num_strips = 8
-pressure_kpa = 250.0
-[contact_patch]
+)" + std::string(tirewear::cli_test::kSmallTire) +
+           R"([contact_patch]
 num_elements = 20
-[rubber]
-hardness_temperature_c = [20.0, 80.0]
-hardness_shore_a = [65.0, 60.0]
-[thermal]
-surface_heat_capacity_j_per_k = 200.0
-bulk_heat_capacity_j_per_k = 2000.0
-gas_heat_capacity_j_per_k = 1000.0
-air_conductance_w_per_k = 5.0
-surface_bulk_conductance_w_per_k = 20.0
-bulk_gas_conductance_w_per_k = 5.0
-[wear]
-law = "energy"
-energy_coefficient_mm3_per_j = 0.05
-[rig]
+)" + std::string(tirewear::cli_test::kSmallTireRubber) +
+           R"([rig]
 type = "flat_track"
 load_n = 4000.0
 slip_angle_deg = 2.0
@@ -97,7 +48,6 @@ name = "p1"
 trace_file = ")" +
            trace + "\"\n";
   }
-  fs::path dir_;
 };
 
 TEST_F(CliFiles, DevZeroAsScenarioExits2) {

@@ -11,34 +11,16 @@
 #include <fstream>
 #include <string>
 
-#ifndef TIREWEAR_BINARY
-#define TIREWEAR_BINARY "tirewear"
-#endif
+#include "cli_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-struct Outcome {
-  int status = 0;
-  std::string output;  // stdout and stderr together
-};
-
-// The helper of cli_test.cc, copied (not shared) to keep the two files independent.
-Outcome Tirewear(const std::string& args, const std::string& cwd = "") {
-  std::string cmd = std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
-  if (!cwd.empty()) cmd = "cd '" + cwd + "' && " + cmd;
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
-  const int st = pclose(pipe);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
+using tirewear::cli_test::Outcome;
+using tirewear::cli_test::ReadFile;
+using tirewear::cli_test::Tirewear;
 
 int LineIn(const std::string& text, const std::string& needle) {
   const auto pos = text.find(needle);
@@ -46,48 +28,15 @@ int LineIn(const std::string& text, const std::string& needle) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
 }
 
-class CliInputs : public ::testing::Test {
+class CliInputs : public tirewear::cli_test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tirewear_cli_inputs_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   /// A small flat-track scenario (10 s at 36 km/h); `extra` is appended.
   static std::string Scenario(const std::string& name, const std::string& extra = "") {
     return R"([scenario]
 name = ")" +
            name + R"("
-[tire]
-unloaded_radius_mm = 300.0
-tread_width_mm = 200.0
-tread_depth_mm = 8.0
-tread_density_kg_m3 = 1150.0
-vertical_stiffness_base_n_per_mm = 250.0
-num_strips = 8
-pressure_kpa = 250.0
-[rubber]
-hardness_temperature_c = [20.0, 80.0]
-hardness_shore_a = [65.0, 60.0]
-[thermal]
-surface_heat_capacity_j_per_k = 200.0
-bulk_heat_capacity_j_per_k = 2000.0
-gas_heat_capacity_j_per_k = 1000.0
-air_conductance_w_per_k = 5.0
-surface_bulk_conductance_w_per_k = 20.0
-bulk_gas_conductance_w_per_k = 5.0
-[wear]
-law = "energy"
-energy_coefficient_mm3_per_j = 0.05
-[rig]
+)" + std::string(tirewear::cli_test::kSmallTire) +
+           R"()" + std::string(tirewear::cli_test::kSmallTireRubber) + R"([rig]
 type = "flat_track"
 load_n = 4000.0
 speed_kmh = 36.0
@@ -108,7 +57,6 @@ duration_s = 10.0
     // Nothing was written: the refusal comes before the run.
     EXPECT_FALSE(fs::exists(dir_ / "results"));
   }
-  fs::path dir_;
 };
 
 TEST_F(CliInputs, TinyTimeStepExitsTwoNamingTheStepKeyAndTheBound) {

@@ -16,45 +16,19 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.h"
 #include "tirewear/io/results.h"
 #include "tirewear/io/scenario_file.h"
 #include "tirewear/sim/runner.h"
-
-#ifndef TIREWEAR_BINARY
-#define TIREWEAR_BINARY "tirewear"
-#endif
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-struct Outcome {
-  int status = 0;
-  std::string output;  // stdout and stderr together
-};
-
-// jobs/test/cli_test.cc's helper.
-Outcome Tirewear(const std::string& args, const std::string& cwd = "") {
-  std::string cmd = std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
-  if (!cwd.empty()) cmd = "cd '" + cwd + "' && " + cmd;
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
-  const int st = pclose(pipe);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using tirewear::cli_test::Outcome;
+using tirewear::cli_test::ReadFile;
+using tirewear::cli_test::Tirewear;
 
 std::string FirstLine(const fs::path& p) {
   const std::string s = ReadFile(p);
@@ -64,30 +38,11 @@ std::string FirstLine(const fs::path& p) {
 // The flat-track scenario of cli_test.cc; its phase reads trace.csv (a relative path).
 const std::string kScenario = R"([scenario]
 name = "pub"
-[tire]
-unloaded_radius_mm = 300.0
-tread_width_mm = 200.0
-tread_depth_mm = 8.0
-tread_density_kg_m3 = 1150.0
-vertical_stiffness_base_n_per_mm = 250.0
-num_strips = 8
-pressure_kpa = 250.0
-[contact_patch]
+)" + std::string(tirewear::cli_test::kSmallTire) +
+                              R"([contact_patch]
 num_elements = 20
-[rubber]
-hardness_temperature_c = [20.0, 80.0]
-hardness_shore_a = [65.0, 60.0]
-[thermal]
-surface_heat_capacity_j_per_k = 200.0
-bulk_heat_capacity_j_per_k = 2000.0
-gas_heat_capacity_j_per_k = 1000.0
-air_conductance_w_per_k = 5.0
-surface_bulk_conductance_w_per_k = 20.0
-bulk_gas_conductance_w_per_k = 5.0
-[wear]
-law = "energy"
-energy_coefficient_mm3_per_j = 0.05
-[rig]
+)" + std::string(tirewear::cli_test::kSmallTireRubber) +
+                              R"([rig]
 type = "flat_track"
 load_n = 4000.0
 slip_angle_deg = 2.0
@@ -101,25 +56,20 @@ std::string Sweep(const std::string& angles) {
          angles + "]\n";
 }
 
-class CliPublish : public ::testing::Test {
+class CliPublish : public tirewear::cli_test::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tirewear_publish_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
+    TempDirTest::SetUp();
     fs::create_directories(dir_ / "in");
     std::ofstream(dir_ / "in" / "trace.csv") << "time_s,speed_kmh\n0,36\n5,36\n";
     outside_ = dir_ / "outside.txt";
     std::ofstream(outside_) << "precious\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  /// Input files go to dir_/in (the outputs are written beside it).
   fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / "in" / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
+    return TempDirTest::Write("in/" + name, text);
   }
-  fs::path dir_, outside_;
+  fs::path outside_;
 };
 
 TEST_F(CliPublish, ARunIntoALockedFolderExitsOneWithTheLockMessage) {

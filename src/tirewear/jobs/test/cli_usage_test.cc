@@ -8,34 +8,19 @@
 #include <cstdio>
 #include <string>
 
-#ifndef TIREWEAR_BINARY
-#define TIREWEAR_BINARY "tirewear"
-#endif
+#include "cli_support.h"
+
 #ifndef TIREWEAR_VERSION
 #define TIREWEAR_VERSION "unknown"
 #endif
 
 namespace {
 
+using tirewear::cli_test::Outcome;
+using tirewear::cli_test::Tirewear;
+
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-struct Outcome {
-  int status = 0;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome Tirewear(const std::string& args) {
-  const std::string cmd = std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
-  const int st = pclose(pipe);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
 
 // The README promises exit 2 for every usage error (CLI11's own codes are 104-109); each case
 // below is a different CLI11 error class.
