@@ -335,6 +335,19 @@ class Reader {
  public:
   Reader(std::string file) : file_(std::move(file)) {}
 
+  /// Keeps the end-of-line comment of every key read into `notes` (keyed by its dotted name),
+  /// taken from the file's `text` (which must outlive the reader).
+  void KeepNotes(std::string_view text, std::map<std::string, std::string>* notes) {
+    notes_ = notes;
+    lines_.clear();
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t end = std::min(text.find('\n', start), text.size());
+      lines_.push_back(text.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+
   static constexpr bool kReading = true;
 
   /// Enters table `t` whose dotted name is `path` (for messages).
@@ -363,6 +376,10 @@ class Reader {
   const toml::node* Find(std::string_view key, Need need, std::string_view expected) {
     const toml::node* n = table_ ? table_->get(key) : nullptr;
     used_.insert(std::string(key));
+    if (n != nullptr && notes_ != nullptr) {
+      const std::string note = NoteOn(LineOf(*n));
+      if (!note.empty()) (*notes_)[Key(key)] = note;
+    }
     if (n == nullptr && need == Need::kRequired) {
       throw InputError(file_, TableLine(), Key(key),
                        fmt::format("missing required key (expected {})", expected));
@@ -487,9 +504,40 @@ class Reader {
 
  private:
   std::string file_;
+  /// The comment after the value on line `line` (1-based): the text after the first `#`
+  /// outside a quoted string, trimmed; control bytes dropped. "" when none.
+  std::string NoteOn(int line) const {
+    if (line < 1 || static_cast<std::size_t>(line) > lines_.size()) return "";
+    const std::string_view l = lines_[static_cast<std::size_t>(line) - 1];
+    char quote = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const char ch = l[i];
+      if (quote != 0) {
+        if (ch == '\\' && quote == '"') {
+          ++i;
+        } else if (ch == quote) {
+          quote = 0;
+        }
+      } else if (ch == '"' || ch == '\'') {
+        quote = ch;
+      } else if (ch == '#') {
+        std::string note;
+        for (char c : l.substr(i + 1)) {
+          if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) note += c;
+        }
+        const std::size_t a = note.find_first_not_of(' ');
+        const std::size_t b = note.find_last_not_of(' ');
+        return a == std::string::npos ? "" : note.substr(a, b - a + 1);
+      }
+    }
+    return "";
+  }
+
   const toml::table* table_ = nullptr;
   std::string path_;
   std::set<std::string> used_;
+  std::map<std::string, std::string>* notes_ = nullptr;
+  std::vector<std::string_view> lines_;
 };
 
 /// Writing direction: the same calls emit `key = value` lines in file units; a key that the
@@ -504,11 +552,14 @@ class Writer {
   void Enter(std::string_view header) {
     out_ += fmt::format("\n[{}]\n", header);
     section_ = std::string(header);
+    path_ = section_;
   }
-  /// The [[phase]] entries: their keys are checked as "phase.KEY".
-  void EnterPhase() {
+  /// The [[phase]] entries: their keys are checked as "phase.KEY", their notes kept as
+  /// "phase[INDEX].KEY".
+  void EnterPhase(std::size_t index) {
     out_ += "\n[[phase]]\n";
     section_ = "phase";
+    path_ = fmt::format("phase[{}]", index);
   }
   void Leave(std::string_view = {}) {}
   [[noreturn]] void Fail(std::string_view, const std::string&) const {
@@ -529,18 +580,18 @@ class Writer {
 
   void Num(std::string_view key, const double& v, Unit u, Check, Need = Need::kOptional) {
     if (!Begin(key)) return;
-    out_ += fmt::format("{} = {}\n", key, Number((v - u.offset) / u.scale));
+    Line(key, Number((v - u.offset) / u.scale));
   }
   void MaybeNum(std::string_view key, const double& v, Unit u, Check c) {
     if (!std::isnan(v)) Num(key, v, u, c);
   }
   void Int(std::string_view key, const int& v, int, int, Need = Need::kOptional) {
     if (!Begin(key)) return;
-    out_ += fmt::format("{} = {}\n", key, v);
+    Line(key, fmt::format("{}", v));
   }
   void Flag(std::string_view key, const bool& v) {
     if (!Begin(key)) return;
-    out_ += fmt::format("{} = {}\n", key, v ? "true" : "false");
+    Line(key, v ? "true" : "false");
   }
   void Str(std::string_view key, const std::string& v, Need = Need::kOptional) {
     if (!Begin(key)) return;
@@ -550,7 +601,7 @@ class Writer {
                           Quote(v));
       return;
     }
-    out_ += fmt::format("{} = {}\n", key, Quote(v));
+    Line(key, Quote(v));
   }
   template <class E>
   void Enum(std::string_view key, const E& v,
@@ -558,7 +609,7 @@ class Writer {
     if (!Begin(key)) return;
     for (const auto& [name, e] : options) {
       if (e == v) {
-        out_ += fmt::format("{} = \"{}\"\n", key, name);
+        Line(key, fmt::format("\"{}\"", name));
         return;
       }
     }
@@ -568,7 +619,17 @@ class Writer {
     if (!Begin(key)) return;
     std::string items;
     for (double x : v) items += (items.empty() ? "" : ", ") + Number((x - u.offset) / u.scale);
-    out_ += fmt::format("{} = [{}]\n", key, items);
+    Line(key, "[" + items + "]");
+  }
+  /// Writes `key = value`, with the key's note from the scenario file (Scenario::notes) as
+  /// an end-of-line comment, as the file had it.
+  void Line(std::string_view key, const std::string& value) {
+    const auto it = s_.notes.find(path_ + "." + std::string(key));
+    if (it == s_.notes.end()) {
+      out_ += fmt::format("{} = {}\n", key, value);
+    } else {
+      out_ += fmt::format("{} = {}  # {}\n", key, value, it->second);
+    }
   }
   void Raw(const std::string& s) { out_ += s; }
   std::string& text() { return out_; }
@@ -588,6 +649,7 @@ class Writer {
 
   const Scenario& s_;
   std::string section_;
+  std::string path_;  ///< the dotted prefix of the notes: the section, or phase[INDEX]
   std::string out_;
 };
 
@@ -1224,6 +1286,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   s.source = source;
   s.base_dir = base_dir;
   Reader r(source);
+  r.KeepNotes(text, &s.notes);
 
   static const std::set<std::string> known = {
       "scenario",   "tire",    "unitire", "contact_patch", "friction", "rubber",     "thermal",
@@ -1355,9 +1418,9 @@ std::string WriteScenario(const Scenario& s_in) {
     }
     w.Raw(segs + "]\n");
   }
-  for (auto& p : s.phases) {
-    w.EnterPhase();
-    PhaseFields(w, p);
+  for (std::size_t i = 0; i < s.phases.size(); ++i) {
+    w.EnterPhase(i);
+    PhaseFields(w, s.phases[i]);
   }
   return w.text();
 }

@@ -10,6 +10,7 @@
 // tire, thermal, wear < vehicle < sim < io < jobs < apps.
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -210,6 +211,10 @@ struct Scenario {
   SimulationConfig simulation;
   OutputConfig output;
   ProjectionConfig projection;
+  /// The comment at the end of each key's line in the scenario file ("tire.tread_width_mm" ->
+  /// "ESTIMATE: 6.0 in nominal tread width"), kept so that --dump-scenario writes the source
+  /// notes and ESTIMATE labels back beside their keys.
+  std::map<std::string, std::string> notes;
 };
 
 }  // namespace tirewear::sim

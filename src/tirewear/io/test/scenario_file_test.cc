@@ -474,9 +474,35 @@ TEST(ScenarioFileDump, WritesOnlyUsedKeysWithCommentsAndNoOutputDirectory) {
   EXPECT_THAT(rig.substr(0, rig.find("\n[", 1)), Not(HasSubstr("slip_ratio")));
   EXPECT_THAT(rig.substr(0, rig.find("\n[", 1)), Not(HasSubstr("speed_kmh")));
   EXPECT_THAT(dumped, Not(HasSubstr("[road]")));
-  EXPECT_THAT(dumped, HasSubstr("# R0, unloaded radius [mm]\nunloaded_radius_mm = 228.6\n"));
+  // Each key after its description and unit, with the file's own note (its source or
+  // ESTIMATE label) kept at the end of the line as the file had it.
+  EXPECT_THAT(dumped, HasSubstr("# R0, unloaded radius [mm]\nunloaded_radius_mm = 228.6  # 18.0 in "
+                                "overall diameter\n"));
+  EXPECT_THAT(dumped,
+              HasSubstr("tread_width_mm = 152.4  # ESTIMATE: 6.0 in nominal tread width\n"));
   EXPECT_THAT(dumped, HasSubstr("\n# directory = 'results/r25b_drum'"));
   EXPECT_THAT(dumped, Not(HasSubstr("\ndirectory =")));
+}
+
+// Issue 8: the dump dropped every ESTIMATE label. Every key line of the shipped file that
+// carries one (an end-of-line comment naming ESTIMATE) still does in the dump, for every key
+// the drum uses.
+TEST(ScenarioFileDump, KeepsEveryEstimateLabelOfTheFilesKeyLines) {
+  const std::string path = TIREWEAR_SOURCE_DIR "/scenarios/r25b_drum.toml";
+  const std::string dumped = WriteScenario(ReadScenarioFile(path));
+  std::ifstream in(path);
+  std::string line;
+  int labelled = 0;
+  while (std::getline(in, line)) {
+    const auto hash = line.find("# ESTIMATE");
+    if (line.empty() || line[0] == '#' || hash == std::string::npos) continue;
+    const std::string key = line.substr(0, line.find(" ="));
+    const std::string note = line.substr(hash);
+    EXPECT_THAT(dumped, HasSubstr(key + " = ")) << key;
+    EXPECT_THAT(dumped, HasSubstr("  " + note + "\n")) << key;
+    ++labelled;
+  }
+  EXPECT_GE(labelled, 10);  // the file labels more than ten of its values ESTIMATE
 }
 
 TEST(ScenarioFileDump, EveryShippedScenarioLoadsAndRoundTripsByteIdentically) {
