@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using tirewear::cli_test::Outcome;
 using tirewear::cli_test::ReadFile;
 using tirewear::cli_test::Tirewear;
@@ -140,6 +141,21 @@ TEST_F(Cli, DefaultRunUsesTheEmbeddedDrumScenario) {
   const std::string summary = ReadFile(dir_ / "results" / "r25b_drum" / "summary.json");
   EXPECT_THAT(summary, HasSubstr("\"name\": \"total\""));
   EXPECT_THAT(summary, HasSubstr("\"min_hardness_shore_a\""));
+}
+
+// Issue 8: `tirewear run` on a sweep file with `base` failed. It runs the base case: the base
+// scenario with the sweep file's own sections laid over it (scenarios/r25b_load_sweep.toml
+// says: its name and its phase list, WT1 only), at the base's load (no swept value applied).
+TEST_F(Cli, RunOnASweepFileRunsItsBaseCase) {
+  const Outcome o = Tirewear("run " + std::string(TIREWEAR_SOURCE_DIR) +
+                             "/scenarios/r25b_load_sweep.toml -o " + (dir_ / "base").string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(dir_ / "base" / "summary.json"));
+  EXPECT_EQ(j["scenario"], "r25b_load_sweep");
+  const nlohmann::json& phases = j["tires"][0]["phases"];
+  ASSERT_EQ(phases.size(), 1u);
+  EXPECT_EQ(phases[0]["name"], "WT1");
+  EXPECT_THAT(o.output, Not(HasSubstr("WT2")));
 }
 
 TEST_F(Cli, DumpScenarioPrintsEveryResolvedDefault) {
