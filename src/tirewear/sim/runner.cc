@@ -169,9 +169,10 @@ class Loop {
       temperature_channel_ = temperature_trace_->Channel("temperature");
     }
     for (const auto& p : s.phases) {
-      total_time_ += p.rest ? p.duration : 0.0;
       if (!p.rest) inputs_.push_back(BuildPhaseInputs(s, p, rig.needs_speed_input()));
     }
+    // Progress counts rolling time only: a rest phase costs almost no wall time, so counting
+    // its (long) duration would make the progress line's time-left estimate useless.
     for (const auto& in : inputs_) total_time_ += in.duration;
     ts_period_ = 1.0 / s.output.timeseries_rate;
     outcome_.saturated.assign(n, 0);
@@ -320,7 +321,6 @@ class Loop {
       }
     }
     time_ += p.duration;
-    done_time_ += p.duration;
     Progress(-1, p.name);
   }
 
@@ -704,8 +704,8 @@ class Loop {
   std::vector<PhaseInputs> inputs_;
   std::optional<common::Trace> temperature_trace_;
   int temperature_channel_ = -1;
-  double total_time_ = 0.0;
-  double done_time_ = 0.0;
+  double total_time_ = 0.0;  ///< rolling time of all phases [s] (progress)
+  double done_time_ = 0.0;   ///< rolling time done [s]
   double time_ = 0.0;
   double ts_period_ = 1.0;
   StepOutcome outcome_;

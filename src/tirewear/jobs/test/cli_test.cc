@@ -158,6 +158,42 @@ TEST_F(Cli, RunOnASweepFileRunsItsBaseCase) {
   EXPECT_THAT(o.output, Not(HasSubstr("WT2")));
 }
 
+// Issue 8: the progress line was not cleared before the table. On a terminal (a pty from
+// util-linux `script`), a run that takes more than 2 s draws "\r\033[K[###...] NN% phase 'P',
+// about T s left" on stderr, and wipes it ("\r\033[K", ECMA-48 EL: erase to the end of the
+// line) before the table is printed. The default drum test at a tenth of its time step takes
+// several seconds (about 7 s here), so the line is drawn.
+TEST_F(Cli, ProgressLineNamesThePhaseAndIsWipedBeforeTheTable) {
+  const Outcome dump = Tirewear("run --dump-scenario");
+  ASSERT_EQ(dump.status, 0);
+  std::string text = dump.output;
+  const std::string step = "\ntime_step_s = 0.1\n";
+  ASSERT_NE(text.find(step), std::string::npos);
+  text.replace(text.find(step), step.size(), "\ntime_step_s = 0.01\n");
+  const fs::path s = Write("slow.toml", text);
+  const std::string run =
+      std::string(TIREWEAR_BINARY) + " run " + s.string() + " -o " + (dir_ / "out").string();
+  FILE* pipe = popen(("timeout 300 script -qec '" + run + "' /dev/null 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  const std::string draw = "\r\033[K[";
+  const auto last_draw = out.rfind(draw);
+  ASSERT_NE(last_draw, std::string::npos) << "no progress line drawn";
+  EXPECT_THAT(out, HasSubstr("% phase 'WT1', about "));
+  EXPECT_THAT(out, HasSubstr("% phase 'WT3', about "));
+  EXPECT_THAT(out, HasSubstr(" s left"));
+  const auto wipe = out.find("\r\033[K", last_draw + draw.size());
+  const auto table = out.find("total ", last_draw);
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_LT(wipe, table) << "the last progress line is not wiped before the table";
+  // Nothing of the line is left on the table's first line.
+  EXPECT_EQ(out.find("% phase ", wipe), std::string::npos);
+}
+
 TEST_F(Cli, DumpScenarioPrintsEveryResolvedDefault) {
   const Outcome o = Tirewear("run --dump-scenario");
   ASSERT_EQ(o.status, 0);
