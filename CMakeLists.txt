@@ -140,7 +140,7 @@ endif()
 # program (TIREWEAR_FUZZ, clang) and, with tests, as a replay program (fuzz/replay_main.cc, no
 # libFuzzer, any compiler) that the ctest fuzz_replay.<target> runs over the committed seed
 # corpus fuzz/corpus/<target>/ -- so the corpus also runs in the GCC release and asan builds.
-set(TIREWEAR_FUZZ_TARGETS scenario sweep vehicle trace road)
+set(TIREWEAR_FUZZ_TARGETS scenario sweep vehicle trace road tir)
 if(TIREWEAR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "TIREWEAR_FUZZ needs clang (libFuzzer); use the preset fuzz")

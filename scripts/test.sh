@@ -50,7 +50,7 @@ if [ "${TIREWEAR_SKIP_FUZZ:-0}" != "1" ]; then
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j "$jobs"
   fuzz_work=$(mktemp -d)
-  for target in scenario sweep vehicle trace road; do
+  for target in scenario sweep vehicle trace road tir; do
     mkdir -p "$fuzz_work/$target"
     if ! build/fuzz/fuzz_$target -seed=1 -runs="$fuzz_runs" -max_len=8192 -timeout=60 \
       -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$fuzz_work/$target-" \
