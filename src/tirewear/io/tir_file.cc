@@ -67,8 +67,7 @@ constexpr std::array<Dim, 41> kDimensions = {{
 // Keys whose value is text; an unquoted word is accepted for these (and for the [UNITS]
 // entries).
 constexpr std::array<std::string_view, 6> kTextKeys = {
-    "FILE_TYPE", "FILE_FORMAT", "TYRESIDE", "PROPERTY_FILE_FORMAT", "FUNCTION_NAME",
-    "TIRE_SIDE"};
+    "FILE_TYPE", "FILE_FORMAT", "TYRESIDE", "PROPERTY_FILE_FORMAT", "FUNCTION_NAME", "TIRE_SIDE"};
 
 std::string Upper(std::string_view s) {
   std::string u(s);
@@ -117,9 +116,7 @@ bool ParseNumber(std::string_view s, double& out) {
   return ec == std::errc() && ptr == end && std::isfinite(out);
 }
 
-bool IsKeyChar(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
-}
+bool IsKeyChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 
 // SI factor of a unit name for one dimension; 0 where unknown.
 double LengthFactor(const std::string& u) {
@@ -128,7 +125,7 @@ double LengthFactor(const std::string& u) {
   if (u == "centimeter" || u == "centimeters" || u == "cm") return 1e-2;
   if (u == "kilometer" || u == "km") return 1e3;
   if (u == "inch" || u == "inches" || u == "in") return 0.0254;  // exact, by definition
-  if (u == "foot" || u == "feet" || u == "ft") return 0.3048;     // exact, by definition
+  if (u == "foot" || u == "feet" || u == "ft") return 0.3048;    // exact, by definition
   return 0.0;
 }
 double ForceFactor(const std::string& u) {
@@ -200,21 +197,22 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3) {
-        throw InputError(file, line_no, "", "expected a section header [NAME], got '" +
-                                                SafeToken(line) + "'");
+        throw InputError(file, line_no, "",
+                         "expected a section header [NAME], got '" + SafeToken(line) + "'");
       }
       const std::string name = Upper(Trim(line.substr(1, line.size() - 2)));
       for (char c : name) {
         if (!IsKeyChar(c)) {
           throw InputError(file, line_no, "",
-                           "section name '" + SafeToken(name) + "' has a character other than "
-                           "letters, digits and '_'");
+                           "section name '" + SafeToken(name) +
+                               "' has a character other than "
+                               "letters, digits and '_'");
         }
       }
       if (section_line.count(name) != 0) {
-        throw InputError(file, line_no, "[" + name + "]",
-                         "section given twice (first on line " +
-                             std::to_string(section_line[name]) + ")");
+        throw InputError(
+            file, line_no, "[" + name + "]",
+            "section given twice (first on line " + std::to_string(section_line[name]) + ")");
       }
       section = name;
       section_line[name] = line_no;
@@ -302,8 +300,8 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
     const auto [it, inserted] = raw.emplace(section == "UNITS" ? "UNITS/" + key : key, r);
     if (!inserted) {
       throw InputError(file, line_no, key,
-                       "given twice (first on line " + std::to_string(it->second.line) +
-                           ", in [" + it->second.section + "])");
+                       "given twice (first on line " + std::to_string(it->second.line) + ", in [" +
+                           it->second.section + "])");
     }
   }
 
@@ -339,9 +337,9 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
     if (it == p.units.end()) return 1.0;  // absent: SI (the unit system of MF-Tyre's defaults)
     const double f = factor(Lower(it->second));
     if (f == 0.0) {
-      throw InputError(file, p.units_line[std::string(key)], std::string(key),
-                       "unknown unit '" + SafeToken(it->second) + "', expected one of " +
-                           std::string(accepted));
+      throw InputError(
+          file, p.units_line[std::string(key)], std::string(key),
+          "unknown unit '" + SafeToken(it->second) + "', expected one of " + std::string(accepted));
     }
     return f;
   };
@@ -357,8 +355,8 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
     const auto it = p.values.find(d.key);
     if (it == p.values.end()) continue;
     it->second *= std::pow(f_len, d.length) * std::pow(f_force, d.force) *
-                  std::pow(f_angle, d.angle) * std::pow(f_mass, d.mass) *
-                  std::pow(f_time, d.time) * std::pow(f_pres, d.pressure);
+                  std::pow(f_angle, d.angle) * std::pow(f_mass, d.mass) * std::pow(f_time, d.time) *
+                  std::pow(f_pres, d.pressure);
   }
 
   // Required sections and keys.
@@ -390,9 +388,9 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
                          SafeToken(raw["FITTYP"].value));
   }
   p.fittyp = static_cast<int>(fittyp);
-  for (auto [sec, key] : {std::pair<std::string_view, std::string_view>{"DIMENSION",
-                                                                        "UNLOADED_RADIUS"},
-                          {"VERTICAL", "FNOMIN"}}) {
+  for (auto [sec, key] :
+       {std::pair<std::string_view, std::string_view>{"DIMENSION", "UNLOADED_RADIUS"},
+        {"VERTICAL", "FNOMIN"}}) {
     const double v = require(sec, key);
     if (!(v > 0.0)) {
       throw InputError(file, p.line_of[std::string(key)], std::string(key),
@@ -403,9 +401,9 @@ tire::TirParameters ParseTir(std::string_view text, const std::string& file) {
 }
 
 tire::TirParameters ReadTirFile(const std::string& path, const std::string& key) {
-  static constexpr InputFileKind kKind{"a Magic Formula tyre property file (.tir)",
-                                       "file not found: expected a Magic Formula tyre property file (.tir)",
-                                       kTirFileLimitBytes};
+  static constexpr InputFileKind kKind{
+      "a Magic Formula tyre property file (.tir)",
+      "file not found: expected a Magic Formula tyre property file (.tir)", kTirFileLimitBytes};
   const std::string text = ReadInputFile(path, key, kKind);
   return ParseTir(text, path);
 }

@@ -104,8 +104,7 @@ TEST(TirFile, PressureUnitAndDerivedPressure) {
       "[MODEL]\nFITTYP = 62\n[DIMENSION]\nUNLOADED_RADIUS = 300\n[VERTICAL]\nFNOMIN = 4\n"
       "[OPERATING_CONDITIONS]\nNOMPRES = 2.5\n";
   // FORCE/LENGTH^2 = kN/mm^2 = 1e9 Pa where no PRESSURE is given.
-  const tire::TirParameters a =
-      ParseTir("[UNITS]\nLENGTH = 'mm'\nFORCE = 'kN'\n" + base, "t.tir");
+  const tire::TirParameters a = ParseTir("[UNITS]\nLENGTH = 'mm'\nFORCE = 'kN'\n" + base, "t.tir");
   EXPECT_DOUBLE_EQ(a.Get("UNLOADED_RADIUS"), 0.3);
   EXPECT_DOUBLE_EQ(a.Get("FNOMIN"), 4000.0);
   EXPECT_DOUBLE_EQ(a.Get("NOMPRES"), 2.5e9);
