@@ -1,0 +1,249 @@
+// Magic Formula 6.1 / 6.2 (tire/magic_formula.h) against the published MFeval 4.3.1 outputs
+// (data directory: mfeval_reference/, its SOURCES.md gives columns, axes and tolerances) and
+// against values computed by hand from the equations (Pacejka, Tire and Vehicle Dynamics,
+// 3rd ed., ch. 4, and Besselink, Schmeitz and Pacejka 2010). The test lives in io/ because it
+// reads the .tir through io::ParseTir (tire/ may not include io/).
+#include "tirewear/tire/magic_formula.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tirewear/common/data_dir.h"
+#include "tirewear/io/tir_file.h"
+
+namespace tirewear::tire {
+namespace {
+
+// Rows of the reference CSV as name -> value.
+std::vector<std::map<std::string, double>> ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string f; std::getline(hs, f, ',');) {
+    if (!f.empty() && f.back() == '\r') f.pop_back();
+    names.push_back(f);
+  }
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    std::size_t i = 0;
+    for (std::string f; std::getline(ls, f, ',') && i < names.size(); ++i) {
+      row[names[i]] = std::stod(f);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Covered by this implementation: use mode x11 (alpha, not alpha*; no turn slip), V_x >=
+// VXLOW forward (MFeval also reduces the shifts SVx, SHx, SVy, SHy at low speed, and handles
+// reverse with its own sign rules: not implemented), F_z inside [FZMIN, FZMAX] and > 0 (MFeval
+// clips the load used in the equations and has a low-load path). Use modes 1xx (limits on)
+// and 2xx (off) are both covered.
+// Not covered: the 17 turn-slip rows (use mode 112), the alpha* rows (x21), low speed and
+// reverse, loads outside the range, and the outputs Mx, My, Mz, radii, stiffnesses, t, Mzr.
+void CompareWithMfeval(const char* tir_name, const char* csv_name) {
+  const std::string tir = common::DataFile(tir_name, TIREWEAR_DEFAULT_DATA_DIR);
+  const std::string csv = common::DataFile(csv_name, TIREWEAR_DEFAULT_DATA_DIR);
+  if (tir.empty() || csv.empty()) {
+    GTEST_SKIP() << tir_name << " or " << csv_name << " not found in the data directory ("
+                 << common::DataDir(TIREWEAR_DEFAULT_DATA_DIR)
+                 << "); set TIREWEAR_DATA_DIR to run this test";
+  }
+  const TirParameters p = io::ReadTirFile(tir);
+  const MagicFormula mf(p);
+  const auto rows = ReadCsv(csv);
+  ASSERT_EQ(rows.size(), 393u);
+  // SOURCES.md: rtol 1e-6, atol 1e-9; forces near zero: atol 1e-6 N (see docs).
+  constexpr double kRtol = 1e-6;
+  constexpr double kAtolForce = 1e-6;
+  std::map<std::string, double> max_rel;
+  int covered = 0;
+  for (const auto& r : rows) {
+    const int usemode = static_cast<int>(r.at("usemode"));
+    const double fz = r.at("in_Fz_N");
+    const double vx = r.at("in_Vx_mps");
+    if (usemode % 100 != 11 || r.at("in_phit_1pm") != 0.0) continue;
+    if (vx < p.Get("VXLOW")) continue;
+    if (!(fz > 0.0) || fz < p.Get("FZMIN") || fz > p.Get("FZMAX")) continue;
+    ++covered;
+    MfInput in;
+    in.fz_n = fz;
+    in.kappa = r.at("in_kappa");
+    in.alpha_rad = r.at("in_alpha_rad");
+    in.gamma_rad = r.at("in_gamma_rad");
+    in.vx_mps = vx;
+    in.p_pa = r.at("in_P_Pa");
+    in.limits = usemode / 100 == 1;
+    const MfOutput o = mf.Evaluate(in);
+    const std::pair<const char*, double> outs[] = {{"Fx_N", o.fx_n}, {"Fy_N", o.fy_n},
+                                                   {"mux", o.mux},   {"muy", o.muy},
+                                                   {"Kxk_N", o.kxk}, {"Kya_Nprad", o.kya}};
+    for (const auto& [name, value] : outs) {
+      const double ref = r.at(name);
+      const double err = std::abs(value - ref);
+      EXPECT_LE(err, kAtolForce + kRtol * std::abs(ref))
+          << name << " case " << r.at("case") << ": " << value << " vs MFeval " << ref;
+      if (std::abs(ref) > 1e-3) max_rel[name] = std::max(max_rel[name], err / std::abs(ref));
+    }
+  }
+  EXPECT_GE(covered, 300);
+  std::string summary = std::to_string(covered) + " of 393 points covered; max rel. error:";
+  for (const auto& [name, e] : max_rel) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " %.2e", e);
+    summary += " " + name + buf;
+  }
+  ::testing::Test::RecordProperty("summary", summary);
+  std::printf("%s: %s\n", csv_name, summary.c_str());
+}
+
+TEST(MagicFormulaMfeval, Mf61) {
+  CompareWithMfeval("tir/mfeval_MagicFormula61_Parameters.tir",
+                    "mfeval_reference/opengrid_mfeval431_MagicFormula61_Parameters.csv");
+}
+TEST(MagicFormulaMfeval, Mf62) {
+  CompareWithMfeval("tir/mfeval_MagicFormula62_Parameters.tir",
+                    "mfeval_reference/opengrid_mfeval431_MagicFormula62_Parameters.csv");
+}
+
+// A symmetric MF 6.1 file the test writes itself (coefficients chosen, of passenger-car size;
+// no shifts, no camber asymmetry: PHY*, PVY*, PEY3/4, PHX*, PVX* absent = 0).
+constexpr const char* kSymmetric =
+    "[UNITS]\nLENGTH = 'meter'\nFORCE = 'newton'\nANGLE = 'radians'\nMASS = 'kg'\n"
+    "TIME = 'second'\n[MODEL]\nFITTYP = 61\nVXLOW = 1\n[DIMENSION]\nUNLOADED_RADIUS = 0.31\n"
+    "[OPERATING_CONDITIONS]\nINFLPRES = 240000\nNOMPRES = 220000\n[VERTICAL]\nFNOMIN = 4000\n"
+    "[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.2\nPDX2 = -0.1\nPEX1 = 0.3\nPEX2 = 0.1\n"
+    "PKX1 = 25\nPKX2 = 8\nPKX3 = -0.2\nPPX1 = -0.4\nPPX2 = 0.5\nPPX3 = -0.1\nPPX4 = 0.2\n"
+    "RBX1 = 13\nRBX2 = 10\nRCX1 = 1.0\nREX1 = -0.5\n"
+    "[LATERAL_COEFFICIENTS]\nPCY1 = 1.4\nPDY1 = 1.0\nPDY2 = -0.1\nPEY1 = -0.5\nPEY2 = -0.2\n"
+    "PKY1 = -20\nPKY2 = 1.8\nPKY4 = 2\nPPY1 = -0.5\nPPY2 = 0.8\nRBY1 = 10\nRBY2 = 7\n"
+    "RCY1 = 1.0\nREY1 = -0.3\n";
+
+MagicFormula Symmetric() { return MagicFormula(io::ParseTir(kSymmetric, "symmetric.tir")); }
+
+MfInput At(double fz, double kappa, double alpha, double gamma = 0.0) {
+  MfInput in;
+  in.fz_n = fz;
+  in.kappa = kappa;
+  in.alpha_rad = alpha;
+  in.gamma_rad = gamma;
+  in.vx_mps = 20.0;
+  return in;  // p_pa = 0: INFLPRES of the file, 240 kPa
+}
+
+// 4.E15 with the pressure term of Besselink et al. 2010 (eq. 4.E2b for dpi), by hand.
+TEST(MagicFormula, SlipStiffnessAtZeroSlip) {
+  const MagicFormula mf = Symmetric();
+  for (double fz : {2000.0, 4000.0, 6000.0}) {
+    const double dfz = (fz - 4000.0) / 4000.0;
+    const double dpi = (240000.0 - 220000.0) / 220000.0;
+    const double kx =
+        fz * (25 + 8 * dfz) * std::exp(-0.2 * dfz) * (1 - 0.4 * dpi + 0.5 * dpi * dpi);
+    EXPECT_NEAR(mf.Evaluate(At(fz, 0, 0)).kxk, kx, 1e-9 * kx);
+    // The slope of F_x0 at kappa = 0 is B C D = K_x (4.E16; no shift): central difference.
+    const double h = 1e-6;
+    const double slope =
+        (mf.Evaluate(At(fz, h, 0)).fx0_n - mf.Evaluate(At(fz, -h, 0)).fx0_n) / (2 * h);
+    EXPECT_NEAR(slope, kx, 1e-5 * kx) << fz;
+  }
+}
+
+// The peak of D sin(C atan(B x - E (B x - atan B x))) is D where C > 1 (4.E9, 4.E19).
+TEST(MagicFormula, PureSlipPeakEqualsD) {
+  const MagicFormula mf = Symmetric();
+  for (double fz : {2000.0, 4000.0, 6000.0}) {
+    double fx_max = 0.0, fy_max = 0.0;
+    for (int i = 1; i <= 200000; ++i) {
+      const double s = i * 5e-6;  // kappa to 1, alpha to 1 rad
+      fx_max = std::max(fx_max, mf.Evaluate(At(fz, s, 0)).fx0_n);
+      fy_max = std::max(fy_max, std::abs(mf.Evaluate(At(fz, 0, s)).fy0_n));
+    }
+    const MfOutput o = mf.Evaluate(At(fz, 0, 0));
+    const double dpi = (240000.0 - 220000.0) / 220000.0;
+    const double dfz = (fz - 4000.0) / 4000.0;
+    // 4.E13 / 4.E23 with the pressure terms (PPX3, PPX4; PPY3, PPY4 absent = 0), by hand.
+    EXPECT_NEAR(o.dx, (1.2 - 0.1 * dfz) * (1 - 0.1 * dpi + 0.2 * dpi * dpi) * fz, 1e-9 * fz);
+    EXPECT_NEAR(o.dy, (1.0 - 0.1 * dfz) * fz, 1e-9 * fz);
+    EXPECT_NEAR(fx_max, o.dx, 1e-6 * o.dx);
+    EXPECT_NEAR(fy_max, o.dy, 1e-6 * o.dy);
+  }
+}
+
+// ISO-W axes (SOURCES.md of the reference outputs): F_y < 0 for alpha > 0, F_x > 0 in traction;
+// a symmetric file gives F_y(-alpha) = -F_y(alpha), also under combined slip.
+TEST(MagicFormula, SignConventionAndMirror) {
+  const MagicFormula mf = Symmetric();
+  for (double a : {0.01, 0.05, 0.2, 0.6}) {
+    for (double k : {0.0, 0.05, -0.1}) {
+      const MfOutput pos = mf.Evaluate(At(4000, k, a));
+      const MfOutput neg = mf.Evaluate(At(4000, k, -a));
+      EXPECT_LT(pos.fy_n, 0.0);
+      EXPECT_NEAR(neg.fy_n, -pos.fy_n, 1e-9 * std::abs(pos.fy_n));
+      EXPECT_NEAR(neg.fx_n, pos.fx_n, 1e-9 * std::abs(pos.fx_n) + 1e-12);
+    }
+  }
+  EXPECT_GT(mf.Evaluate(At(4000, 0.05, 0)).fx_n, 0.0);
+  EXPECT_LT(mf.Evaluate(At(4000, -0.05, 0)).fx_n, 0.0);
+}
+
+// The combined-slip weights G_xa, G_yk (4.E51, 4.E59) lie in [0, 1] and are 1 at zero slip.
+TEST(MagicFormula, CombinedWeightsInUnitInterval) {
+  const MagicFormula mf = Symmetric();
+  for (double k = -1.0; k <= 1.0; k += 0.05) {
+    for (double a = -0.8; a <= 0.8; a += 0.05) {
+      const MfOutput o = mf.Evaluate(At(4000, k, a));
+      EXPECT_GE(o.gxa, 0.0);
+      EXPECT_LE(o.gxa, 1.0 + 1e-15);
+      EXPECT_GE(o.gyk, 0.0);
+      EXPECT_LE(o.gyk, 1.0 + 1e-15);
+    }
+  }
+  EXPECT_DOUBLE_EQ(mf.Evaluate(At(4000, 0.0, 0.0)).gxa, 1.0);
+  EXPECT_DOUBLE_EQ(mf.Evaluate(At(4000, 0.0, 0.0)).gyk, 1.0);
+}
+
+// Load trends that follow from the file's signs: K_x (PKX1, PKX2 > 0) and |K_ya| grow with
+// load, the friction coefficients fall (PDX2, PDY2 < 0), the peaks D = mu F_z still grow.
+TEST(MagicFormula, LoadTrends) {
+  const MagicFormula mf = Symmetric();
+  MfOutput prev = mf.Evaluate(At(1000, 0, 0));
+  for (double fz : {2000.0, 3000.0, 4000.0, 5000.0, 6000.0}) {
+    const MfOutput o = mf.Evaluate(At(fz, 0, 0));
+    EXPECT_GT(o.kxk, prev.kxk);
+    EXPECT_GT(std::abs(o.kya), std::abs(prev.kya));
+    EXPECT_LT(o.mux, prev.mux);
+    EXPECT_LT(o.muy, prev.muy);
+    EXPECT_GT(o.dx, prev.dx);
+    prev = o;
+  }
+}
+
+// Low speed (MFeval): kappa is scaled by |V_x| / VXLOW below VXLOW (1 m/s here).
+TEST(MagicFormula, LowSpeedKappaScaled) {
+  const MagicFormula mf = Symmetric();
+  MfInput slow = At(4000, 0.1, 0);
+  slow.vx_mps = 0.5;
+  EXPECT_DOUBLE_EQ(mf.Evaluate(slow).fx0_n, mf.Evaluate(At(4000, 0.05, 0)).fx0_n);
+}
+
+TEST(MagicFormula, RefusesMf52) {
+  const std::string mf52 =
+      "[MODEL]\nFITTYP = 6\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\n";
+  EXPECT_THROW(MagicFormula(io::ParseTir(mf52, "a.tir")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tirewear::tire
