@@ -88,9 +88,10 @@ void CompareWithMfeval(const char* tir_name, const char* csv_name) {
     in.p_pa = r.at("in_P_Pa");
     in.limits = usemode / 100 == 1;
     const MfOutput o = mf.Evaluate(in);
-    const std::pair<const char*, double> outs[] = {{"Fx_N", o.fx_n}, {"Fy_N", o.fy_n},
-                                                   {"mux", o.mux},   {"muy", o.muy},
-                                                   {"Kxk_N", o.kxk}, {"Kya_Nprad", o.kya}};
+    const std::pair<const char*, double> outs[] = {
+        {"Fx_N", o.fx_n},    {"Fy_N", o.fy_n}, {"mux", o.mux},
+        {"muy", o.muy},      {"Kxk_N", o.kxk}, {"Kya_Nprad", o.kya},
+        {"Mz_Nm", o.mz_n_m}, {"t_m", o.t_m},   {"Mzr_Nm", o.mzr_n_m}};
     for (const auto& [name, value] : outs) {
       const double ref = r.at(name);
       const double err = std::abs(value - ref);
