@@ -1,9 +1,9 @@
-// One Magic Formula 6.1 combined-slip evaluation (tire/magic_formula.h): F_x, F_y (and the
+// One Magic Formula 6.1 combined-slip evaluation (tire/magic_formula.h): F_x, F_y, M_z (and the
 // pure-slip values they are built from) on a .tir the benchmark writes itself (coefficients of
 // passenger-car size, chosen). Issue 9 asks for under 1 microsecond. Never gates CI.
 //
 // Operating point: F_z = 4000 N (FNOMIN), kappa = 0.03, alpha = 0.05 rad, gamma = 0.02 rad,
-// V_x = 20 m/s, the file's inflation pressure. M_z is not implemented yet.
+// V_x = 20 m/s, the file's inflation pressure.
 
 #include <benchmark/benchmark.h>
 
