@@ -4,11 +4,16 @@
 The multi-axle steering study ("Tire Wear Estimation Based on Nonlinear Lateral Dynamic of
 Multi-Axle Steering Vehicle", Int. J. Automotive Technology) drove its model with measured
 traces (four groups, 54.72 km in total) that it does not publish. These four groups are
-representative reconstructions, not measurements:
-  urban     low speed (10-40 km/h) with 90-degree turns at junctions
-  suburban  30-60 km/h with moderate bends
-  highway   70-80 km/h with lane changes
+SYNTHETIC representative reconstructions, not measurements:
+  urban     10-35 km/h with 90-degree turns at junctions
+  suburban  33-57 km/h with moderate bends
+  highway   66-78 km/h with lane changes
   mountain  30-40 km/h on continuous curves
+Equal left and right turning (the study's eq. 43, dh_i = (dh_iL + dh_iR)/2, assumes that the
+vehicle turns left and right with the same probability): every group is a 300 s half followed
+by its mirror image, the same speeds with the steering negated (steer(t + 300) = -steer(t),
+speed(t + 300) = speed(t)); each half starts and ends at zero steer and the same speed, so the
+join is continuous. Every left turn has its right twin at the same speed, exactly.
 Columns: time_s, speed_kmh, steer_deg (axle-1 road-wheel steering angle, + to the left).
 Deterministic: no random numbers. Run: python3 make_crane_traces.py (writes beside itself).
 """
@@ -41,36 +46,49 @@ def lane_change(t, t0, dur, amp):
     return amp * math.sin(2.0 * math.pi * (t - t0) / dur)
 
 
+HALF = 300.0  # [s] each group: a half and its mirror image
+
+
 def urban(t):
-    # 600 s: blocks of 120 s: accelerate to 35 km/h, cruise, slow to 10 km/h, turn, go on.
-    k, tb = divmod(t, 120.0)
-    v = ramp(tb, 0, 20, 10, 35) if tb < 80 else ramp(tb, 80, 95, 35, 10)
-    steer = pulse(tb, 96, 18, 18.0 * (1 if int(k) % 2 == 0 else -1))
+    # 300 s: three blocks of 100 s: accelerate to 35 km/h, cruise, slow to 10 km/h, turn
+    # (left, right, left), go on.
+    k, tb = divmod(t, 100.0)
+    v = ramp(tb, 0, 20, 10, 35) if tb < 60 else ramp(tb, 60, 75, 35, 10)
+    steer = pulse(tb, 78, 18, 18.0 * (1 if int(k) % 2 == 0 else -1))
     return max(v, 10.0), steer
 
 
 def suburban(t):
-    v = 45.0 + 12.0 * math.sin(2 * math.pi * t / 300.0)
-    steer = 1.5 * math.sin(2 * math.pi * t / 90.0) + pulse(t % 200.0, 150, 12, 4.0)
+    v = 45.0 + 12.0 * math.sin(2 * math.pi * t / HALF)
+    steer = 1.5 * math.sin(2 * math.pi * t / 75.0) + pulse(t % 150.0, 100, 12, 4.0)
     return v, steer
 
 
 def highway(t):
-    v = ramp(t, 0, 60, 60, 78)
+    v = 72.0 + 6.0 * math.sin(2 * math.pi * t / HALF)
     steer = 0.3 * math.sin(2 * math.pi * t / 40.0)
-    tc = t % 150.0
-    steer += lane_change(tc, 100, 6, 1.2)
+    steer += lane_change(t % 150.0, 100, 6, 1.2)
     return v, steer
 
 
 def mountain(t):
-    v = 35.0 + 5.0 * math.sin(2 * math.pi * t / 200.0)
-    steer = 3.0 * math.sin(2 * math.pi * t / 45.0)
+    v = 35.0 + 5.0 * math.sin(2 * math.pi * t / HALF)
+    steer = 3.0 * math.sin(2 * math.pi * t / 50.0)
     return v, steer
 
 
-GROUPS = {"urban": (urban, 600.0), "suburban": (suburban, 600.0),
-          "highway": (highway, 600.0), "mountain": (mountain, 600.0)}
+def mirrored(fn):
+    """The group over 2 HALF: fn on the first half, its mirror image (steer negated) after."""
+    def group(t):
+        if t < HALF:
+            return fn(t)
+        v, steer = fn(t - HALF)
+        return v, -steer
+    return group
+
+
+GROUPS = {"urban": (mirrored(urban), 2 * HALF), "suburban": (mirrored(suburban), 2 * HALF),
+          "highway": (mirrored(highway), 2 * HALF), "mountain": (mirrored(mountain), 2 * HALF)}
 
 
 def main():
@@ -81,12 +99,14 @@ def main():
         dist = 0.0
         with open(path, "w") as f:
             f.write(f"# SYNTHETIC crane trace '{name}' (tirewear, make_crane_traces.py); "
-                    "not measured data\n")
+                    "not measured data; equal left and right turning (the second half "
+                    "mirrors the first)\n")
             f.write("time_s,speed_kmh,steer_deg\n")
             prev = None
             for i in range(n + 1):
                 t = i * DT
                 v, d = fn(t)
+                d = round(d, 4) + 0.0  # no "-0.0000" in the file
                 f.write(f"{t:.1f},{v:.4f},{d:.4f}\n")
                 if prev is not None:
                     dist += 0.5 * (prev + v) / 3.6 * DT

@@ -437,6 +437,11 @@ void ReadVehicleTable(TableReader& r, VehicleSpec* spec, VehicleKeys* keys) {
   p.roll_axis_height = r.Number("roll_axis_height_mm", kMm, Check::kNonNegative, Need::kRequired);
   keys->steering_centre = r.MaybeNumber("steering_centre_mm", kMm, Check::kAny);
   spec->steering_ratio = r.Number("steering_ratio", kOne, Check::kPositive, Need::kOptional, 1.0);
+  // How the toe slopes read the lateral force (vehicle/multi_axle.h ToeForceConvention).
+  p.toe_convention = r.Enum("toe_force_convention",
+                            {{"mirrored", vehicle::ToeForceConvention::kMirrored},
+                             {"vehicle_axes", vehicle::ToeForceConvention::kVehicleAxes}},
+                            vehicle::ToeForceConvention::kMirrored, Need::kOptional);
   for (const auto& [k, start, end] :
        {std::tuple{"low_speed_fade_kmh", &p.low_speed_fade_start, &p.low_speed_fade_end},
         std::tuple{"mid_speed_fade_kmh", &p.mid_speed_fade_start, &p.mid_speed_fade_end}}) {

@@ -21,6 +21,9 @@
 //                                            # axle steers follow, low_speed or mid_speed;
 //                                            # default 0
 //   steering_ratio = 1.0                     # steering-wheel / axle-1 angle, optional, > 0
+//   toe_force_convention = "mirrored"        # how toe_per_fy reads F: "mirrored" (each
+//                                            # wheel's outward force, default) or
+//                                            # "vehicle_axes" (F_Y, y left, on both wheels)
 //   low_speed_fade_kmh = [10.0, 30.0]        # [u_a, u_b], optional (default: these)
 //   mid_speed_fade_kmh = [40.0, 60.0]        # [u_c, u_d], optional (default: these)
 //   cg_from_front_mm = 4875.0                # only with distance_from_front_mm; default:
@@ -48,7 +51,8 @@
 //                                            # StaticAxleLoads, equal springs)
 //   toe_deg = 0.208                          # g_i, + toe-in; number or [left, right];
 //                                            # or toe_arcmin (not both); default 0
-//   toe_per_fy_deg_per_n = [1.458e-5, 1.933e-5]   # t_iL, t_iR per vehicle-y wheel force;
+//   toe_per_fy_deg_per_n = [1.458e-5, 1.933e-5]   # t_iL, t_iR per wheel force (as
+//                                            # toe_force_convention reads it);
 //                                            # or toe_per_fy_arcmin_per_kn; default 0
 //   drive_share = 0.5                        # optional, in [0, 1]; sum 1 when given
 //   brake_share = 0.5                        # optional, in [0, 1]; sum 1 when given

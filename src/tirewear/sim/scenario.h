@@ -115,8 +115,9 @@ struct MultiAxleConfig {
   vehicle::MultiAxleParams vehicle;  ///< read from the file at load time
   double steering_ratio = 1.0;       ///< steer channel / axle-1 road-wheel angle [-] (file)
   vehicle::MultiAxleModel model = vehicle::MultiAxleModel::kNonlinear;
-  /// Also run the linear vehicle model (small angles, linearized equations) on the same
-  /// inputs; it keeps UniTire tires (nonlinear in slip) whatever [tire] model says.
+  /// Also run the linear comparison of the multi-axle study on the same inputs: linearised
+  /// vehicle (small angles, no nonlinear terms) on linear tires F_y = -C alpha,
+  /// C the [unitire] cornering stiffness at each wheel's static load (sim/rigs/vehicle_rig.h).
   bool compare_linear = true;
   double initial_toe = kUnset;      ///< replaces every wheel's toe offset [rad] when set
   double target_distance = 5000e3;  ///< the sample traces' wear scaled to this [m]

@@ -245,7 +245,7 @@ void WheelQuantities(const MultiAxleParams& p, const MultiAxleState& x, double u
     w.fz_right[i] = fzr;
     // Toe (table 2), headings and slip angles (eq. 17).
     const double toe_l = ToeLeft(a, out->vehicle.fy_left[i]);
-    const double toe_r = ToeRight(a, out->vehicle.fy_right[i]);
+    const double toe_r = ToeRight(a, out->vehicle.fy_right[i], p.toe_convention);
     out->toe_left[i] = toe_l;
     out->toe_right[i] = toe_r;
     const double base = out->delta[i] - a.roll_steer * x.phi;

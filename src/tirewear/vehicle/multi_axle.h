@@ -35,9 +35,16 @@
 // E_i > 0 turns axle i's heading by -E_i phi (to the right) as the body rolls to phi > 0.
 // Camber is not modelled (the paper has none).
 //
-// Dynamic toe (table 2): toe_iL = t_iL F_Y,iL + g_iL, toe_iR = t_iR F_Y,iR + g_iR, where F_Y is
-// the wheel's lateral force in vehicle axes (y left), the quantity eq. 16 sums. The table is
-// printed in degrees per newton and degrees; AxleSpec stores rad/N and rad.
+// Dynamic toe (table 2): toe = t F + g per wheel. The paper does not say in which axes F is
+// read (its Fig. 6 shows axle 1 only), so the reading is a setting (ToeForceConvention):
+//   kMirrored (default): F is the wheel's OUTWARD lateral force, F = F_Y,iL on the left and
+//     F = -F_Y,iR on the right (F_Y in vehicle axes, y left, the quantity eq. 16 sums): the same
+//     outward force gives the same toe-in change on both wheels, so a vehicle whose left and
+//     right slopes are equal stays mirror-symmetric;
+//   kVehicleAxes: F = F_Y for both wheels (the reading before issue 11). With the same-signed
+//     slopes of table 2 it is a negative feedback on one side and a positive one on the other,
+//     so a straight road at zero steer wears left and right differently (docs/multi_axle.md).
+// The table is printed in degrees per newton and degrees; AxleSpec stores rad/N and rad.
 //
 // Steering (eqs. 32-36), per axle by its SteerMode, about the steering centre x_s:
 //   geometric  delta_i^g = atan((X_i - x_s)/(X_1 - x_s) tan(delta_1))  (linear: the ratio times
@@ -128,9 +135,10 @@
 // accelerations in a_i depend on the forces too. Each evaluation solves this by fixed-point
 // iteration on the wheel-frame forces with a per-wheel Aitken (secant) acceleration, from the
 // previous evaluation's forces, to MultiAxleOptions::force_tolerance; it throws if it does not
-// converge. Per wheel the toe loop gain is -C t_L (left) and +C t_R (right) for a cornering
-// stiffness C: any negative gain converges, a positive gain >= 1 is a static divergence.
-// Table 2 with C ~ 800 kN/rad gives gains up to 0.34 (2-6 tire evaluations per evaluation).
+// converge. Per wheel the toe loop gain is -C t_L (left) and -C t_R (right, kMirrored; +C t_R
+// with kVehicleAxes) for a cornering stiffness C: any negative gain converges, a positive gain
+// >= 1 is a static divergence. Table 2 with C ~ 400 kN/rad gives |gains| up to 0.17 (2-6 tire
+// evaluations per evaluation).
 //
 // Hydro-pneumatic spring (eqs. 20-23): F_s(x) = -50.1307 + 0.4912 x - 4.3e-3 x^2
 // + 3.2484e-5 x^3 [kN, x in mm], k_s = dF_s/dx (eq. 21 is its exact derivative), C_eq =
@@ -174,6 +182,12 @@ enum class SteerMode {
 /// Which equations of motion and kinematics to use (see the header comment).
 enum class MultiAxleModel { kNonlinear, kLinear };
 
+/// In which axes the table-2 toe slopes read the lateral force (see the header comment).
+enum class ToeForceConvention {
+  kMirrored,     ///< the wheel's outward force: F_Y on the left, -F_Y on the right (default)
+  kVehicleAxes,  ///< F_Y (vehicle y, left) on both wheels
+};
+
 /// One axle. Wheels: index L at y = +half_track, R at y = -half_track.
 struct AxleSpec {
   double x = 0.0;                     ///< X_i, signed distance from the CG, + forward [m]
@@ -210,6 +224,9 @@ struct MultiAxleParams {
   double low_speed_fade_end = 30.0 / 3.6;    ///< u_b [m/s] (30 km/h), > u_a
   double mid_speed_fade_start = 40.0 / 3.6;  ///< u_c [m/s] (eqs. 35-36: 40 km/h)
   double mid_speed_fade_end = 60.0 / 3.6;    ///< u_d [m/s] (60 km/h), > u_c
+  /// How the toe slopes read F (table 2 does not say; mirrored keeps a symmetric vehicle
+  /// symmetric, see the header comment).
+  ToeForceConvention toe_convention = ToeForceConvention::kMirrored;
   /// Throws std::invalid_argument "multi_axle.<field> must be <expectation>, got <value>",
   /// axle fields as "multi_axle.axles[i].<field>". Also checks: I_33 = I_z - J_u - m_b x_b^2 > 0,
   /// I_11 + m_b h^2 > 0, sum w_i = 1, sum F_z0,i = m g and sum F_z0,i X_i = 0 (relative 1e-6),
@@ -249,12 +266,15 @@ inline constexpr std::array<PaperToeRow, 6> kPaperToeTable = {{
 /// std::invalid_argument "ApplyPaperToeTable: axle count must be 6 (...), got <n>".
 void ApplyPaperToeTable(MultiAxleParams* params);
 
-/// Dynamic toe of the left / right wheel [rad] at its vehicle-y lateral force [N].
+/// Dynamic toe of the left / right wheel [rad] (> 0 toe-in) at its vehicle-y lateral force
+/// F_Y [N]. The left wheel's outward force is F_Y in either convention; the right wheel's is
+/// -F_Y, which kMirrored reads and kVehicleAxes does not.
 inline double ToeLeft(const AxleSpec& axle, double fy_left) {
   return axle.toe_slope_left * fy_left + axle.toe_offset_left;
 }
-inline double ToeRight(const AxleSpec& axle, double fy_right) {
-  return axle.toe_slope_right * fy_right + axle.toe_offset_right;
+inline double ToeRight(const AxleSpec& axle, double fy_right, ToeForceConvention convention) {
+  const double f = convention == ToeForceConvention::kMirrored ? -fy_right : fy_right;
+  return axle.toe_slope_right * f + axle.toe_offset_right;
 }
 
 /// Hydro-pneumatic spring force F_s [N] at displacement x [m] (eq. 20, x in mm, F in kN).

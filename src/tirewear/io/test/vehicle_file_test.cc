@@ -130,7 +130,7 @@ TEST(VehicleFile, TruckFilesLoadWithTheirLoadsBalancedAboutTheCg) {
   EXPECT_DOUBLE_EQ(front.toe_offset_left, 3.0 * common::kArcminToRad);
   EXPECT_DOUBLE_EQ(front.toe_offset_right, 3.0 * common::kArcminToRad);
   EXPECT_DOUBLE_EQ(front.toe_slope_left, 0.3 * common::kArcminToRad / 1e3);
-  EXPECT_DOUBLE_EQ(front.toe_slope_right, -0.3 * common::kArcminToRad / 1e3);
+  EXPECT_DOUBLE_EQ(front.toe_slope_right, 0.3 * common::kArcminToRad / 1e3);
   EXPECT_DOUBLE_EQ(four.params.steering_centre, -2.085625);
   EXPECT_DOUBLE_EQ(four.steering_ratio, 22.0);
 }
@@ -200,8 +200,13 @@ SingleTrack LinearSteadyState(const MultiAxleParams& p, const std::vector<double
       case SteerMode::kFixed:
         break;
     }
+    // The right wheel's toe per vehicle-y force: -t_R when the slope reads the outward force
+    // (mirrored), t_R in vehicle axes.
+    const double tr = p.toe_convention == vehicle::ToeForceConvention::kMirrored
+                          ? -a.toe_slope_right
+                          : a.toe_slope_right;
     const double cl = c_alpha[i] / (1.0 + c_alpha[i] * a.toe_slope_left);
-    const double cr = c_alpha[i] / (1.0 - c_alpha[i] * a.toe_slope_right);
+    const double cr = c_alpha[i] / (1.0 - c_alpha[i] * tr);
     const double c = cl + cr;
     const double d = delta - (cl * a.toe_offset_left - cr * a.toe_offset_right) / c;
     s.stiffness.push_back(c);
@@ -287,7 +292,8 @@ TEST(VehicleFileDynamics, TwoAxleTruckSteadyYawRateIsTheBicycleModels) {
   ExpectRelative(run.r, run.r_one_second_before, kSteadyTolerance, "r settled");
   // Closed form (Gillespie ch. 6; Wong ch. 5): r/delta = u/(L + K u^2), K = m/L (b/C_f - a/C_r),
   // a = X_1, b = -X_2, with C_f, C_r the axles' stiffnesses. The file's front toe is
-  // symmetric ([t, -t] compliance, equal static toe), so its effective steer is delta_1.
+  // symmetric ([t, t] compliance per outward force, equal static toe), so its effective steer is
+  // delta_1.
   ASSERT_NEAR(s.steer[0], kSteer, 1e-15);
   const double a = p.axles[0].x, b = -p.axles[1].x, wheelbase = a + b;
   const double gradient = p.mass / wheelbase * (b / s.stiffness[0] - a / s.stiffness[1]);
@@ -378,6 +384,25 @@ TEST(VehicleFile, TinyFileTakesItsDefaults) {
   EXPECT_EQ(p.steering_centre, 0.0);
   EXPECT_EQ(p.low_speed_fade_end, 30.0 / 3.6);
   EXPECT_EQ(spec.steering_ratio, 1.0);
+  // Issue 11: table-2 toe slopes read each wheel's outward force unless the file says otherwise.
+  EXPECT_EQ(p.toe_convention, vehicle::ToeForceConvention::kMirrored);
+}
+
+// Issue 11 item 5: the reading of the toe slopes is a setting; the old one stays selectable,
+// anything else is refused with the file, line and key.
+TEST(VehicleFile, ToeForceConventionIsASetting) {
+  const std::string axes = Replace(kTiny, "mass_kg = 10000.0\n",
+                                   "mass_kg = 10000.0\ntoe_force_convention = \"vehicle_axes\"\n");
+  EXPECT_EQ(ParseVehicle(axes, "tiny.toml").params.toe_convention,
+            vehicle::ToeForceConvention::kVehicleAxes);
+  const std::string mirrored = Replace(kTiny, "mass_kg = 10000.0\n",
+                                       "mass_kg = 10000.0\ntoe_force_convention = \"mirrored\"\n");
+  EXPECT_EQ(ParseVehicle(mirrored, "tiny.toml").params.toe_convention,
+            vehicle::ToeForceConvention::kMirrored);
+  EXPECT_EQ(ErrorOf(Replace(kTiny, "mass_kg = 10000.0\n",
+                            "mass_kg = 10000.0\ntoe_force_convention = \"wheel\"\n")),
+            "tiny.toml:3: key 'vehicle.toe_force_convention': expected one of \"mirrored\", "
+            "\"vehicle_axes\", got \"wheel\"");
 }
 
 TEST(VehicleFileErrors, OneAxleIsTooFew) {

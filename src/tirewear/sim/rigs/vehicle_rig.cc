@@ -15,15 +15,15 @@ namespace tirewear::sim {
 namespace {}  // namespace
 
 VehicleRig::VehicleRig(const MultiAxleConfig& m, const CornerConfig& corner)
-    : config_(m),
-      corner_(corner),
-      vehicle_(m.vehicle),
-      linear_tire_(corner.unitire, corner.structure.unloaded_radius,
-                   corner.structure.VerticalStiffness(corner.inflation_pressure)) {
+    : config_(m), corner_(corner), vehicle_(m.vehicle) {
   if (!std::isnan(m.initial_toe)) {
     for (auto& a : vehicle_.axles) a.toe_offset_left = a.toe_offset_right = m.initial_toe;
   }
   vehicle_.Validate();
+  for (const auto& a : vehicle_.axles) {
+    linear_stiffness_.push_back(
+        tire::UniTireCorneringStiffness(corner.unitire, 0.5 * a.static_load));
+  }
   options_.model = m.model;
   linear_options_.model = vehicle::MultiAxleModel::kLinear;
   const std::size_t n = vehicle_.axles.size();
@@ -72,18 +72,14 @@ void VehicleRig::Forces(const vehicle::WheelInputs& in, vehicle::AxleForces* out
 }
 
 void VehicleRig::LinearForces(const vehicle::WheelInputs& in, vehicle::AxleForces* out) const {
-  // The linear model keeps the UniTire tires (nonlinear in slip) whatever the tire model.
+  // Linear tires: F_y = -C_i alpha (ISO 8855: the force opposes the slip), C_i fixed at the
+  // static load whatever the wheel's load now; a lifted wheel carries nothing.
   const std::size_t n = in.alpha_left.size();
   out->fy_left.resize(n);
   out->fy_right.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int side = 0; side < 2; ++side) {
-      const double fz = side == 0 ? in.fz_left[i] : in.fz_right[i];
-      const double alpha = side == 0 ? in.alpha_left[i] : in.alpha_right[i];
-      const double vx = side == 0 ? in.speed_left[i] : in.speed_right[i];
-      const double fy = fz > kMinLoad ? linear_tire_.Lateral(fz, alpha, vx).fy : 0.0;
-      (side == 0 ? out->fy_left[i] : out->fy_right[i]) = fy;
-    }
+    out->fy_left[i] = in.fz_left[i] > kMinLoad ? -linear_stiffness_[i] * in.alpha_left[i] : 0.0;
+    out->fy_right[i] = in.fz_right[i] > kMinLoad ? -linear_stiffness_[i] * in.alpha_right[i] : 0.0;
   }
 }
 
@@ -102,7 +98,11 @@ void VehicleRig::TireForces(const StepContext& c, std::span<WheelCorner> corners
   const vehicle::TireForceFn linear_tire = [&](const vehicle::WheelInputs& w,
                                                vehicle::AxleForces* f) { LinearForces(w, f); };
   try {
-    vehicle::Advance(vehicle_, vin_, tire, c.dt, options_, &state_, &workspace_);
+    if (linear_main()) {
+      vehicle::Advance(vehicle_, vin_, linear_tire, c.dt, options_, &state_, &workspace_);
+    } else {
+      vehicle::Advance(vehicle_, vin_, tire, c.dt, options_, &state_, &workspace_);
+    }
     if (config_.compare_linear) {
       vehicle::Advance(vehicle_, vin_, linear_tire, c.dt, linear_options_, &linear_state_,
                        &linear_workspace_);
@@ -129,8 +129,9 @@ void VehicleRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
         const vehicle::MultiAxleOutput& lo = linear_workspace_.start;
         const double lalpha = side == 0 ? lo.wheels.alpha_left[i] : lo.wheels.alpha_right[i];
         const double lvx = side == 0 ? lo.wheels.speed_left[i] : lo.wheels.speed_right[i];
+        // eq. 39 in its small-angle form, V_s = u alpha (the linear model's).
         const double power = std::abs(side == 0 ? lo.tire.fy_left[i] : lo.tire.fy_right[i]) *
-                             (lvx * std::abs(std::tan(lalpha)));
+                             (lvx * std::abs(lalpha));
         const double load = side == 0 ? lo.wheels.fz_left[i] : lo.wheels.fz_right[i];
         linear_[w].Add(
             wear::WholePatchWear(corner_.wear_law, WholePatchInputOf(corner_, load, power)), power,
@@ -156,7 +157,7 @@ void VehicleRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
         ForcesAt at;
         at.load = fz;
         at.forces.fy = fy;
-        at.forces.slip_velocity_y = vx * std::tan(alpha);
+        at.forces.slip_velocity_y = linear_main() ? vx * alpha : vx * std::tan(alpha);
         at.forces.wheel_speed = vx / corner.effective_radius();
         corner.Advance(c.dt, vx, at.forces.wheel_speed, c.measured_temperature, &at);
       }

@@ -175,8 +175,11 @@ ModelGap StepGap(const MultiAxleParams& p, double delta) {
 TEST(MultiAxleModels, NonlinearReducesToLinearForASmallSteerStep) {
   // The crane as it is (table 2 toe): within 1e-3 for a 1 mrad step. The static toe (0.1-0.3
   // deg) is not small next to delta, so the toe x delta products the linear model drops (the
-  // toe-in forces rotated by the steer form a yaw couple) keep the gap near 5e-4 there.
-  const MultiAxleParams crane = CraneSixAxleEstimate();
+  // toe-in forces rotated by the steer form a yaw couple) keep the gap near 5e-4 there. The
+  // bounds below were set with the table-2 slopes read in vehicle axes (before issue 11); the
+  // mirrored reading (the default since) is checked after them for the first-order property.
+  MultiAxleParams crane = CraneSixAxleEstimate();
+  crane.toe_convention = ToeForceConvention::kVehicleAxes;
   const ModelGap full = StepGap(crane, 1e-3);
   EXPECT_LT(full.v, kModelTol);
   EXPECT_LT(full.r, kModelTol);
@@ -191,6 +194,13 @@ TEST(MultiAxleModels, NonlinearReducesToLinearForASmallSteerStep) {
   EXPECT_LT(small.phi, 0.1 * kModelTol);
   EXPECT_NEAR(small.r / smaller.r, 10.0, 1.0);  // the gap is first order in delta
   EXPECT_NEAR(small.v / smaller.v, 10.0, 1.0);
+  // Mirrored: the same second-order nonlinearity, so the same first-order shrinking.
+  for (AxleSpec& a : no_offsets.axles) a.toe_offset_left = a.toe_offset_right = 0.0;
+  no_offsets.toe_convention = ToeForceConvention::kMirrored;
+  const ModelGap m_small = StepGap(no_offsets, 1e-3), m_smaller = StepGap(no_offsets, 1e-4);
+  EXPECT_NEAR(m_small.r / m_smaller.r, 10.0, 1.0);
+  EXPECT_NEAR(m_small.v / m_smaller.v, 10.0, 1.0);
+  EXPECT_NEAR(m_small.phi / m_smaller.phi, 10.0, 1.0);
 }
 
 // ---------------------------------------------------------------- slip angles and signs
@@ -227,10 +237,12 @@ TEST(MultiAxleKinematics, SlipAnglesFollowEq17AndTheForceOpposesTheSlip) {
 }
 
 TEST(MultiAxleKinematics, ToeLoopSolvesTheStaticComplianceExactly) {
-  // Straight running (v = r = 0), linear model: alpha_L = toe_L = t F + g, F = -C alpha, so
-  // F_L = -C g/(1 + C t); right: alpha_R = -toe_R, F_R = C g/(1 - C t). C t = 3 makes the
-  // left loop a strong negative feedback (plain iteration would diverge) and C t = -3 the right.
+  // Straight running (v = r = 0), linear model, toe slopes read in vehicle axes: alpha_L =
+  // toe_L = t F + g, F = -C alpha, so F_L = -C g/(1 + C t); right: alpha_R = -toe_R, F_R =
+  // C g/(1 - C t). C t = 3 makes the left loop a strong negative feedback (plain iteration
+  // would diverge) and C t = -3 the right.
   MultiAxleParams p = Bicycle();
+  p.toe_convention = ToeForceConvention::kVehicleAxes;
   const double g = 0.2 * kDeg, t = 3.0 / kCfWheel;
   p.axles[0].toe_offset_left = g;
   p.axles[0].toe_slope_left = t;
@@ -246,6 +258,14 @@ TEST(MultiAxleKinematics, ToeLoopSolvesTheStaticComplianceExactly) {
   EXPECT_NEAR(out.tire.fy_left[0], -kCfWheel * g / 4.0, 1e-8);
   EXPECT_NEAR(out.tire.fy_right[0], kCfWheel * g / 4.0, 1e-8);
   EXPECT_LE(out.iterations, 4);
+  // Mirrored (the outward force on each wheel): toe_R = t_R (-F_R) + g, so F_R = C (t_R (-F_R)
+  // + g) and F_R = C g/(1 + C t_R): with t_R = t the right wheel is the left one mirrored.
+  p.toe_convention = ToeForceConvention::kMirrored;
+  p.axles[0].toe_slope_right = t;
+  MultiAxleDerivatives(p, MultiAxleState{}, in, BicycleTire(), o, &out);
+  EXPECT_NEAR(out.tire.fy_left[0], -kCfWheel * g / 4.0, 1e-8);
+  EXPECT_NEAR(out.tire.fy_right[0], kCfWheel * g / 4.0, 1e-8);
+  EXPECT_NEAR(out.toe_left[0], out.toe_right[0], 1e-15);
   // Positive feedback above 1 (C t = -2 on the left) is a static divergence: reported.
   p.axles[0].toe_slope_left = -2.0 / kCfWheel;
   EXPECT_THAT([&] { MultiAxleDerivatives(p, MultiAxleState{}, in, BicycleTire(), o, &out); },
@@ -324,7 +344,11 @@ TEST(MultiAxleToe, CraneCarriesTable2Exactly) {
   // Hand values: axle 1 left at 20 kN: 0.2916 + 0.208 = 0.4996 deg; axle 4 right at -10 kN:
   // -0.2443 - 0.226 = -0.4703 deg; axle 6 left at 10 kN: -0.1045 + 0.302 = 0.1975 deg.
   EXPECT_NEAR(ToeLeft(p.axles[0], 2.0e4), 0.4996 * kDeg, 1e-15);
-  EXPECT_NEAR(ToeRight(p.axles[3], -1.0e4), -0.4703 * kDeg, 1e-15);
+  EXPECT_NEAR(ToeRight(p.axles[3], -1.0e4, ToeForceConvention::kVehicleAxes), -0.4703 * kDeg,
+              1e-15);
+  // Mirrored: the right wheel reads its outward force -F_Y, so +10 kN (inward) gives the same.
+  EXPECT_NEAR(ToeRight(p.axles[3], 1.0e4, ToeForceConvention::kMirrored), -0.4703 * kDeg, 1e-15);
+  EXPECT_EQ(p.toe_convention, ToeForceConvention::kMirrored);  // the default (issue 11)
   EXPECT_NEAR(ToeLeft(p.axles[5], 1.0e4), 0.1975 * kDeg, 1e-15);
 }
 
