@@ -202,7 +202,7 @@ base = ")" TIREWEAR_SOURCE_DIR R"(/scenarios/crane_6axle.toml"
 mode = "list"
 figure = "axle1_left.total.mass_loss_g"
 [sweep.values]
-"vehicle.initial_toe_deg" = [0.0, 0.5]
+"vehicle.initial_toe_deg" = [0.0, 1.0]
 "phase[0].duration_s" = [20.0, 20.0]
 "phase[1].duration_s" = [20.0, 20.0]
 "phase[2].duration_s" = [20.0, 20.0]
@@ -216,7 +216,9 @@ figure = "axle1_left.total.mass_loss_g"
   const double* half = r.cases[1].Figure("axle1_left.total.mass_loss_g");
   ASSERT_NE(zero, nullptr);
   ASSERT_NE(half, nullptr);
-  // The study's section 5: more initial toe, more lateral wear (here of one wheel).
+  // The study's section 5: more initial toe, more lateral wear (here of one wheel). 1 deg:
+  // the first 20 s of the traces turn left, where toe-in relieves the left wheel's slip; with
+  // 0.5 deg that relief outweighs the straight-line scrub on this wheel (issue 11 tire).
   EXPECT_GT(*half, *zero);
   EXPECT_EQ(r.best, 0);
   EXPECT_NE(r.cases[0].Figure("axle6_right.lateral_wear.height_mm"), nullptr);
