@@ -1019,6 +1019,12 @@ void AxleFields(A& a, X& x) {
   a.Num("drag_area_m2", x.drag_area, kOne, Check::kNonNegative);
   a.Num("air_density_kg_m3", x.air_density, kOne, Check::kNonNegative);
   a.Num("resistance_n", x.resistance, kOne, Check::kNonNegative);
+  a.MaybeNum("static_travel_mm", p.static_travel, kMm, Check::kAny);
+  a.Enum(
+      "drive", x.drive,
+      {{"force_demand", sim::AxleDrive::kForceDemand}, {"half_shaft", sim::AxleDrive::kHalfShaft}});
+  a.Num("half_shaft_stiffness_nm_per_rad", x.half_shaft_stiffness, kOne, Check::kPositive);
+  a.Num("half_shaft_damping_nm_s_per_rad", x.half_shaft_damping, kOne, Check::kNonNegative);
 }
 
 template <class A, class M>

@@ -140,12 +140,27 @@ struct RoadConfig {
 };
 
 /// A two-wheel rear axle on a road (docs/model_reference.md, rear-axle wear study).
+/// How the rear axle is driven (docs/rear_axle.md, longitudinal load).
+enum class AxleDrive {
+  /// The axle's speed follows the profile; each tire's slip is solved for half of
+  /// F_d = m a + drag + resistance (the demand model before issue 11).
+  kForceDemand,
+  /// As Schuette and Sextro (section 5, figure 14): a rotational motion Omega_d = V_profile /
+  /// R_e,0 imposed on the differential side of both half shafts; each half shaft a torsional
+  /// spring-damper to its wheel, the wheel's rotation dynamic, and the axle's forward speed
+  /// from m dV/dt = F_x,L + F_x,R - drag - resistance.
+  kHalfShaft,
+};
+
 struct AxleConfig {
   vehicle::RearAxleParams params;  ///< tire_stiffness is taken from [tire] at load time
   double inertia_mass = 800.0;     ///< the axle's share of vehicle mass for F_x = m a [kg]
   double drag_area = 0.3;          ///< the axle's share of C_d A [m^2]
   double air_density = 1.2;        ///< rho_air [kg/m^3]
   double resistance = 0.0;         ///< other constant resistance of the axle's share [N]
+  AxleDrive drive = AxleDrive::kForceDemand;
+  double half_shaft_stiffness = 6000.0;  ///< k_hs, torsional [N m/rad], > 0 (half-shaft drive)
+  double half_shaft_damping = 10.0;      ///< c_hs, torsional [N m s/rad], >= 0
 };
 
 struct RigConfig {

@@ -50,6 +50,10 @@ void RearAxleParams::Validate() const {
           "stop and anti-roll stiffnesses must be >= 0");
   Require(tire_stiffness > 0, "tire_stiffness (the [tire] vertical stiffness) must be > 0");
   Require(tire_damping >= 0, "tire_damping_n_s_per_m must be >= 0");
+  Require(std::isnan(static_travel) ||
+              (static_travel > -rebound_stop_travel && static_travel < bump_stop_travel),
+          "static_travel_mm must lie between -rebound_stop_travel_mm and bump_stop_travel_mm "
+          "(a ride height resting on a stop is no ride height)");
 }
 
 RearAxle::RearAxle(const RearAxleParams& params)
@@ -61,6 +65,16 @@ RearAxle::RearAxle(const RearAxleParams& params)
   params_.Validate();
   // Static equilibrium: the elastic suspension force carries half the body weight.
   const double target = 0.5 * params_.body_mass * common::kGravity;
+  if (!std::isnan(params_.static_travel)) {
+    // Preload compensation (paper section 5): shift the spring so that it carries the static
+    // share of the body weight at the chosen ride height.
+    preload_shift_ = target - ElasticForce(params_.static_travel);
+    static_travel_ = params_.static_travel;
+    alignment_travel_ = params_.static_travel;
+    static_spring_force_ = SuspensionForce(static_travel_, 0.0);
+    static_load_ = (0.5 * params_.body_mass + params_.unsprung_mass) * common::kGravity;
+    return;
+  }
   auto f = [&](double s) { return SuspensionForce(s, 0.0) - target; };
   double lo = params_.spring_travel.front(), hi = params_.spring_travel.back();
   // Widen into the stops if the table alone cannot carry the load.
@@ -77,7 +91,7 @@ RearAxle::RearAxle(const RearAxleParams& params)
 
 double RearAxle::ElasticForce(double s) const {
   const auto& p = params_;
-  double f = spring_(s);
+  double f = spring_(s) + preload_shift_;
   // Hold the table's end slopes beyond its range (a spring does not saturate).
   const auto& x = spring_.x();
   const auto& y = spring_.y();
@@ -137,13 +151,17 @@ void RearAxle::Advance(double dt, const std::array<double, 2>& road,
 }
 
 double RearAxle::Toe(double travel, double fx, double fy_outward) const {
-  return params_.toe0 + toe_(travel) + params_.toe_gradient * travel + params_.toe_per_fx * fx +
+  const double s0 = alignment_travel_;
+  return params_.toe0 + (toe_(travel) - (s0 != 0.0 ? toe_(s0) : 0.0)) +
+         params_.toe_gradient * (travel - s0) + params_.toe_per_fx * fx +
          params_.toe_per_fy * fy_outward;
 }
 
 double RearAxle::Camber(double travel, double fx, double fy_outward) const {
-  return params_.camber0 + camber_(travel) + params_.camber_gradient * travel +
-         params_.camber_per_fx * fx + params_.camber_per_fy * fy_outward;
+  const double s0 = alignment_travel_;
+  return params_.camber0 + (camber_(travel) - (s0 != 0.0 ? camber_(s0) : 0.0)) +
+         params_.camber_gradient * (travel - s0) + params_.camber_per_fx * fx +
+         params_.camber_per_fy * fy_outward;
 }
 
 double RearAxle::SpringEnergy(double s) const {

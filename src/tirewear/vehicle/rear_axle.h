@@ -7,7 +7,18 @@
 //   z_b    body heave at the axle,  phi  body roll (positive: left side, y > 0, up),
 //   z_u,i  unsprung-mass heave of wheel i (i = L at y = +t, R at y = -t, t = half track).
 // Suspension travel (bump positive): s_i = s0_i + z_u,i - (z_b +- t phi), s0 the static
-// travel where the spring carries the static share of the body weight.
+// travel where the spring carries the static share of the body weight. Travel is measured from
+// the kinematic design position (s = 0, where the kinematic tables are zero).
+// Ride height (issue 11 item 1; Schuette and Sextro section 5: "the changes in suspension
+// kinematics result in a different displacement of the wheel center relative to the vehicle
+// body. This is compensated by adjusting the preload of the spring, so that the relative
+// position of wheel center and body is equal for all simulations"): with static_travel s_st
+// given, the spring table's preload is shifted by dF = m_b g / 2 - F_elastic(s_st) (a constant
+// added to the table), so that the static body weight sits at s_st for any body mass, spring
+// or kinematics; toe0 and camber0 are then the alignment at the static position (the
+// production car's initial toe and camber, kept for every setup, paper section 5) and the
+// kinematic change is counted from there. Without it (NaN) the table is taken as given, s0
+// solved from it, and toe0/camber0 are added to the tables' values at s0 (as before).
 // Suspension force (on the body, up; on the wheel, down) [N]:
 //   F_s,i = F_spring(s_i) + F_damper(ds_i/dt) + F_bump(s_i) + F_rebound(s_i) + F_arb,i
 //   F_bump = k_bump (s - s_bump) for s > s_bump; F_rebound = -k_reb (-s_reb - s) for s < -s_reb
@@ -22,6 +33,8 @@
 // Elasto-kinematics (K&C), per wheel, in the wheel's own toe/camber convention:
 //   toe_i    = toe0 + toe_table(s_i) + g_t s_i + c_tx F_x,i + c_ty F_y,i      (positive = toe-in)
 //   camber_i = camber0 + camber_table(s_i) + g_c s_i + c_gx F_x,i + c_gy F_y,i (+ = top outward)
+//   (with static_travel given: toe_table(s_i) - toe_table(s_st) + g_t (s_i - s_st), and the
+//   same for camber)
 // (g_t, g_c: extra linear toe and camber gradients, a design knob for sweeps)
 // with F_y,i the lateral force on wheel i taken positive outward (away from the vehicle
 // centre), so that left and right behave as mirror images.
@@ -31,6 +44,7 @@
 // damping and decay with it, static sag, exact kinematic tables (vehicle/test/rear_axle_test.cc).
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "tirewear/common/table.h"
@@ -51,9 +65,12 @@ struct RearAxleParams {
   double bump_stop_stiffness = 2e5;     ///< k_bump [N/m], >= 0
   double rebound_stop_travel = 0.08;    ///< s_reb [m]
   double rebound_stop_stiffness = 2e5;  ///< k_reb [N/m], >= 0
-  double anti_roll_stiffness = 0.0;     ///< k_arb [N/m], >= 0
-  double tire_stiffness = 2.5e5;        ///< k_t [N/m], > 0
-  double tire_damping = 100.0;          ///< c_t [N s/m], >= 0
+  /// s_st, travel from the design position at which the static load sits [m] (bump +), in
+  /// (-s_reb, s_bump); NaN: the spring table's own preload decides (see the header comment).
+  double static_travel = std::numeric_limits<double>::quiet_NaN();
+  double anti_roll_stiffness = 0.0;  ///< k_arb [N/m], >= 0
+  double tire_stiffness = 2.5e5;     ///< k_t [N/m], > 0
+  double tire_damping = 100.0;       ///< c_t [N s/m], >= 0
   // Elasto-kinematics
   double toe0 = 0.0;                      ///< static toe [rad]
   double camber0 = 0.0;                   ///< static camber [rad]
@@ -99,7 +116,9 @@ class RearAxle {
   double Toe(double travel, double fx, double fy_outward) const;
   double Camber(double travel, double fx, double fy_outward) const;
 
-  double static_travel() const { return static_travel_; }    ///< s0 [m]
+  double static_travel() const { return static_travel_; }  ///< s0 [m]
+  /// dF added to the spring table so that the body weight sits at static_travel [N] (0 unset).
+  double preload_shift() const { return preload_shift_; }
   double static_wheel_load() const { return static_load_; }  ///< F_z0 per wheel [N]
   /// Total mechanical energy (kinetic + elastic, springs from static) [J]; used by tests.
   double Energy(const std::array<double, 2>& road) const;
@@ -118,6 +137,8 @@ class RearAxle {
   common::Table1D toe_;
   common::Table1D camber_;
   double static_travel_ = 0.0;
+  double preload_shift_ = 0.0;
+  double alignment_travel_ = 0.0;  // where toe0/camber0 hold: s_st, or 0 (design) if unset
   double static_spring_force_ = 0.0;
   double static_load_ = 0.0;
   RearAxleState state_;

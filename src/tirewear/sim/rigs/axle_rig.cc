@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include "tirewear/common/errors.h"
+#include "tirewear/common/root.h"
 #include "tirewear/common/units.h"
 #include "tirewear/road/iso8608.h"
 
@@ -54,6 +56,14 @@ AxleRig::AxleRig(const AxleConfig& axle, road::RoadProfile road, double tire_sti
   longitudinal_.driven_wheels = 2;
   longitudinal_.road_load_f0 = axle.resistance;
   longitudinal_.road_load_f2 = 0.5 * axle.air_density * axle.drag_area;
+  drive_ = axle.drive;
+  shaft_k_ = axle.half_shaft_stiffness;
+  shaft_c_ = axle.half_shaft_damping;
+  wheel_inertia_ = wheel_inertia;
+  mass_ = axle.inertia_mass;
+  if (drive_ == AxleDrive::kHalfShaft && !(mass_ > 0)) {
+    throw std::invalid_argument("axle.inertia_mass_kg must be > 0 with drive = \"half_shaft\"");
+  }
   const double half_track = axle.params.half_track;
   wheels_ = {WheelDecl{"left", 0.0, half_track}, WheelDecl{"right", 0.0, -half_track}};
   static const char* const kWheelColumns[] = {"fz_n",
@@ -73,7 +83,14 @@ AxleRig::AxleRig(const AxleConfig& axle, road::RoadProfile road, double tire_sti
   }
 }
 
-void AxleRig::BeginPhase(const StepContext& c, std::span<WheelCorner>) {
+void AxleRig::BeginPhase(const StepContext& c, std::span<WheelCorner> corners) {
+  if (drive_ == AxleDrive::kHalfShaft && radius0_ == 0.0) {
+    // R_e,0: the effective radius at the static load and static camber (the imposed Omega_d
+    // is V_profile / R_e,0, so that a wheel rolling freely at the static load keeps the
+    // profile's speed).
+    corners[0].Prepare(axle_.static_wheel_load(), axle_.params().camber0, 0.0);
+    radius0_ = corners[0].effective_radius();
+  }
   // Multi-rate: the patch is solved every patch_every steps and held in between.
   // In double first: a patch step far above the step (or a tiny dt) must not overflow the
   // integer; beyond the phase's step count the patch is solved once, at the first step.
@@ -100,6 +117,19 @@ void AxleRig::Kinematics(const StepContext& c, std::span<WheelCorner>) {
     throw common::InputError(in.source, 0, "phase '" + c.phase->name + "'",
                              fmt::format("speed must be >= 0 at t = {} s", c.tm));
   }
+  if (drive_ == AxleDrive::kHalfShaft) {
+    omega_d_ = v_ / radius0_;
+    if (!rolling_ && v_ >= kMinRollingSpeed) {
+      // Starts rolling freely at the profile's speed, the half shafts untwisted.
+      rolling_ = true;
+      speed_ = v_;
+      omega_ = {omega_d_, omega_d_};
+      twist_ = {0.0, 0.0};
+    } else if (rolling_ && (v_ < kMinRollingSpeed || speed_ < kMinRollingSpeed)) {
+      rolling_ = false;  // the profile (or the axle) has stopped: the axle stands again
+    }
+    if (rolling_) v_ = speed_;
+  }
   x_ += v_ * c.dt;
   for (int w = 0; w < 2; ++w) {
     heights_[w] = road_.MeanHeight(w, x_, half_length_[w]);
@@ -120,8 +150,121 @@ void AxleRig::Kinematics(const StepContext& c, std::span<WheelCorner>) {
   }
 }
 
+void AxleRig::HalfShaftStep(const StepContext& c, std::span<WheelCorner> corners) {
+  const double h = c.dt * static_cast<double>(patch_every_);
+  const double i_h = wheel_inertia_ / h;         // [N m s]
+  const double shaft = shaft_k_ * h + shaft_c_;  // d T_hs / d(Omega_d - Omega) [N m s]
+  double fx_sum = 0.0, stiff = 0.0;              // sum F_x [N], -d(sum F_x)/dV [N s/m]
+  for (int w = 0; w < 2; ++w) {
+    // T_hs at Omega_{n+1} = Omega: k (theta_n + h (Omega_d - Omega)) + c (Omega_d - Omega).
+    auto torque = [&](double omega) { return shaft_k_ * twist_[w] + shaft * (omega_d_ - omega); };
+    if (lifted_[w]) {
+      // No tire force: I (Omega - Omega_n)/h = T_hs(Omega), linear in Omega.
+      omega_[w] = (i_h * omega_[w] + shaft_k_ * twist_[w] + shaft * omega_d_) / (i_h + shaft);
+      twist_[w] += h * (omega_d_ - omega_[w]);
+      held_fx_[w] = 0.0;
+      continue;
+    }
+    WheelCorner& corner = corners[w];
+    corner.Prepare(fz_[w], gamma_[w], 0.0);
+    const double vx = v_ * std::cos(toe_[w]);
+    const double re = corner.effective_radius();
+    const double m_rr = corner.RollingMoment(vx);
+    const double omega_n = omega_[w];
+    const double omega_lock = kLockSlipOffset * vx / re;
+    auto kappa_of = [&](double omega) {
+      return omega <= omega_lock ? -1.0 + kLockSlipOffset : omega * re / vx - 1.0;
+    };
+    auto fx_at = [&](double omega) {
+      tire::TireSlip slip;
+      slip.speed = vx;
+      slip.slip_ratio = kappa_of(omega);
+      slip.slip_angle = alpha_[w];
+      return corner.Evaluate(slip).fx;
+    };
+    // R(Omega) = I (Omega - Omega_n)/h - T_hs(Omega) + M_rr + F_x R_e [N m]: increasing in
+    // Omega wherever dF_x/dkappa > -(I/h + k h + c) V / R_e^2 (always on the stable side).
+    auto residual = [&](double omega) {
+      return i_h * (omega - omega_n) - torque(omega) + m_rr + fx_at(omega) * re;
+    };
+    const double tol = simulation_.slip_force_tolerance * re;  // [N m]
+    const double c_guess = slope_[w] > 0 ? slope_[w] : 29.0 * std::max(fz_[w], kMinLoad);
+    double w1 = std::max(omega_n, 0.0);
+    double r1 = residual(w1);
+    double omega = w1;
+    if (std::abs(r1) > tol) {
+      double step = -r1 / (i_h + shaft + c_guess * re * re / vx);
+      bool found = false;
+      for (int i = 0; i < 200 && !found; ++i) {
+        double w2 = w1 + step;
+        if (w2 <= 0.0) {
+          const double r0 = residual(0.0);
+          if (r0 >= 0) {  // the wheel stops turning (locks): complementarity, no reversal
+            omega = 0.0;
+            found = true;
+            break;
+          }
+          w2 = 0.0;
+          const common::RootResult root =
+              common::FindRootBrent(residual, w2, w1, r0, r1, 1e-14 * w1, tol);
+          omega = root.x;
+          found = true;
+          break;
+        }
+        const double r2 = residual(w2);
+        if (std::abs(r2) <= tol) {
+          omega = w2;
+          found = true;
+        } else if ((r2 > 0) != (r1 > 0)) {
+          const bool up = w1 < w2;
+          const common::RootResult root =
+              common::FindRootBrent(residual, up ? w1 : w2, up ? w2 : w1, up ? r1 : r2,
+                                    up ? r2 : r1, 1e-14 * (w1 + w2), tol);
+          omega = root.x;
+          found = true;
+        } else {
+          w1 = w2;
+          r1 = r2;
+          step *= 2.0;
+        }
+      }
+      if (!found) {
+        throw std::runtime_error(fmt::format(
+            "half-shaft drive: no bracket for the wheel's implicit step (Omega_n = {} rad/s)",
+            omega_n));
+      }
+    }
+    // The step's slip and force; the local slip stiffness by a small secant for the next
+    // step's start and for the linearly implicit speed update.
+    const double kappa = kappa_of(omega);
+    const double dk = 1e-4;
+    const double f_plus = fx_at(omega + dk * vx / re);
+    const double fx = fx_at(omega);  // leaves the corner evaluated at the step's slip
+    const double secant = (f_plus - fx) / dk;
+    if (secant > 0) slope_[w] = secant;
+    slip_[w].kappa = kappa;
+    omega_[w] = omega;
+    twist_[w] += h * (omega_d_ - omega);
+    held_fx_[w] = fx;
+    fx_sum += fx;
+    // dF_x/dV at fixed Omega: -(dF_x/dkappa) (1 + kappa) / V.
+    if (secant > 0) stiff += secant * (1.0 + kappa) / v_;
+  }
+  // m (V_{n+1} - V_n)/h = sum F_x - D(V), linearly implicit in the tires' dependence on V.
+  const double drag = longitudinal_.road_load_f0 + longitudinal_.road_load_f2 * v_ * v_;
+  speed_ = std::max(0.0, v_ + h * (fx_sum - drag) / (mass_ + h * stiff));
+}
+
 void AxleRig::TireForces(const StepContext& c, std::span<WheelCorner> corners,
                          StepOutcome* outcome) {
+  if (drive_ == AxleDrive::kHalfShaft) {
+    if (!rolling_) return;
+    if (c.index % patch_every_ == 0 || !patch_valid_[0] || !patch_valid_[1]) {
+      HalfShaftStep(c, corners);
+      patch_valid_ = {true, true};
+    }  // between patch solves the solution (slip, evaluated patch) is held, as below
+    return;
+  }
   for (int w = 0; w < 2; ++w) {
     if (standing_[w]) continue;
     if (c.index % patch_every_ == 0 || !patch_valid_[w]) {
@@ -157,7 +300,8 @@ void AxleRig::Integrate(const StepContext& c, std::span<WheelCorner> corners,
       wheel_[w].Stand();
       held_saturated_[w] = false;
       fx_[w] = fy_[w] = fric_[w] = 0.0;
-      patch_valid_[w] = false;
+      // A lifted wheel behind a half shaft keeps its own (held) rotation state.
+      if (!(drive_ == AxleDrive::kHalfShaft && rolling_)) patch_valid_[w] = false;
     } else {
       const double vx = v_ * std::cos(toe_[w]);
       const CornerStep st =

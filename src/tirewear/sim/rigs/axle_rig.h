@@ -9,6 +9,15 @@
 //   2. TireForces: each tire's slip solved for its share of the demand (multi-rate: every
 //      patch_time_step, the solution held in between);
 //   3. Integrate: corners and axle advanced.
+// Half-shaft drive (AxleDrive::kHalfShaft; Schuette and Sextro section 5, figure 14): instead
+// of a force demand, the differential side of both half shafts turns at Omega_d(t) =
+// V_profile(t) / R_e,0 (R_e,0 the tire's effective radius at the static load); per wheel, over
+// the patch interval h (backward Euler, theta the half shaft's twist):
+//   T_hs = k_hs theta + c_hs (Omega_d - Omega),   dtheta/dt = Omega_d - Omega,
+//   I dOmega/dt = T_hs - M_rr - F_x(kappa) R_e,   kappa = Omega R_e / V_x - 1,
+// and the axle's forward speed from m dV/dt = F_x,L + F_x,R - (f0 + rho/2 C_d A V^2),
+// linearly implicit in V (the tire's slip stiffness makes it stiff at low speed). A lifted wheel
+// spins under T_hs alone. Below kMinRollingSpeed of the profile the axle stands (as before).
 // Toe-in turns the left wheel's heading to -y and the right wheel's to +y; camber (top
 // outward) tilts the left wheel's top to +y and the right wheel's to -y. Needs F_x and F_y.
 
@@ -76,6 +85,19 @@ class AxleRig final : public Rig {
   std::array<double, 2> fz_{}, fx_{}, fy_{}, alpha_{}, gamma_{}, toe_{}, camber_{}, fric_{};
   std::array<bool, 2> standing_{};
   std::array<bool, 2> lifted_{};  // load at or below kMinLoad
+  // Half-shaft drive (see the header comment).
+  void HalfShaftStep(const StepContext& c, std::span<WheelCorner> corners);
+  AxleDrive drive_ = AxleDrive::kForceDemand;
+  double shaft_k_ = 0.0, shaft_c_ = 0.0, wheel_inertia_ = 1.0;
+  double mass_ = 0.0;                // m [kg]
+  double radius0_ = 0.0;             // R_e,0 [m] (0: not yet known)
+  bool rolling_ = false;             // the dynamic state runs (profile speed reached)
+  double speed_ = 0.0;               // V [m/s] while rolling_
+  double omega_d_ = 0.0;             // Omega_d [rad/s]
+  std::array<double, 2> omega_{};    // Omega per wheel [rad/s]
+  std::array<double, 2> twist_{};    // theta per wheel [rad]
+  std::array<double, 2> slope_{};    // dF_x/dkappa of the last solve (secant) [N]
+  std::array<double, 2> held_fx_{};  // F_x of the last patch solve [N]
 };
 
 }  // namespace tirewear::sim

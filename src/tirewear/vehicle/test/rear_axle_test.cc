@@ -453,5 +453,70 @@ TEST(RearAxleValidation, RejectsASpringTooWeakToCarryTheBody) {
   ExpectInvalid([&] { RearAxle axle(p); }, "cannot carry the static body weight");
 }
 
+// --- Ride height: preload compensation (Schuette and Sextro, "Tire Wear Reduction Based on an
+// Extended Multibody Rear Axle Model", Vehicles 2021, section 5: the preload of the spring is
+// adjusted "so that the relative position of wheel center and body is equal for all
+// simulations") ---------------------------------------------------------------------------
+
+TEST(RearAxleRideHeight, PreloadIsShiftedSoThatTheBodyWeightSitsAtTheStaticTravel) {
+  for (const double s_st : {-0.03, 0.0, 0.02}) {
+    RearAxleParams p = LinearAxle();
+    p.static_travel = s_st;
+    RearAxle axle(p);
+    EXPECT_DOUBLE_EQ(axle.static_travel(), s_st);
+    // Statics: at s_st the spring carries m_b g / 2; the table gave k (s_st - kDesignTravel)
+    // more, so the shift is k (kDesignTravel - s_st) (linear table, stops far away).
+    EXPECT_NEAR(axle.preload_shift(), kSpringRate * (kDesignTravel - s_st), 1e-9);
+    const RearAxleOutput o = axle.Evaluate(kFlat, kFlat);
+    EXPECT_NEAR(o.suspension_force[0], 0.5 * p.body_mass * kG, 1e-9);
+    EXPECT_NEAR(o.travel[1], s_st, 1e-15);
+    // And it is an equilibrium: nothing moves on a flat road.
+    RunOnFlatRoad(axle, 1e-3, 2.0);
+    EXPECT_NEAR(axle.state().body_heave, 0.0, 1e-12);
+    EXPECT_NEAR(axle.state().wheel_heave[0], 0.0, 1e-12);
+  }
+}
+
+TEST(RearAxleRideHeight, CompensationKeepsTheRideHeightForAnyBodyMass) {
+  // The same spring under a heavier body: the preload grows by the added weight per wheel.
+  RearAxleParams light = LinearAxle(600.0);
+  RearAxleParams heavy = light;
+  heavy.body_mass = 700.0;
+  light.static_travel = heavy.static_travel = 0.015;
+  const RearAxle a(light), b(heavy);
+  EXPECT_DOUBLE_EQ(a.static_travel(), b.static_travel());
+  EXPECT_NEAR(b.preload_shift() - a.preload_shift(), 0.5 * 100.0 * kG, 1e-9);
+}
+
+TEST(RearAxleRideHeight, AlignmentHoldsAtTheStaticTravelForAnyGradient) {
+  // The production car's initial toe and camber are kept for every setup (paper section 5):
+  // toe0 and camber0 are the angles at the static position; the tables and gradients count
+  // from there.
+  for (const double g : {-0.01, 0.0, 0.02}) {
+    RearAxleParams p = LinearAxle();
+    p.static_travel = 0.02;
+    p.toe0 = 0.003;
+    p.camber0 = -0.02;
+    p.kinematics_travel = {-0.05, 0.0, 0.05};
+    p.toe_change = {-0.002, 0.0, 0.002};
+    p.camber_change = {0.01, 0.0, -0.01};
+    p.toe_gradient = g;
+    p.camber_gradient = -g;
+    const RearAxle axle(p);
+    EXPECT_NEAR(axle.Toe(0.02, 0.0, 0.0), 0.003, 1e-15);
+    EXPECT_NEAR(axle.Camber(0.02, 0.0, 0.0), -0.02, 1e-15);
+    // 10 mm further into bump: the table's 0.0004 rad of toe and -0.002 of camber, plus g.
+    EXPECT_NEAR(axle.Toe(0.03, 0.0, 0.0), 0.003 + 0.0004 + g * 0.01, 1e-15);
+    EXPECT_NEAR(axle.Camber(0.03, 0.0, 0.0), -0.02 - 0.002 - g * 0.01, 1e-15);
+  }
+}
+
+TEST(RearAxleValidation, RejectsAStaticTravelOnAStop) {
+  RearAxleParams p = LinearAxle();
+  p.bump_stop_travel = 0.06;
+  p.static_travel = 0.07;
+  ExpectInvalid([&] { RearAxle axle(p); }, "static_travel_mm must lie between");
+}
+
 }  // namespace
 }  // namespace tirewear::vehicle
