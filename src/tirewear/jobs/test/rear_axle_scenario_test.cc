@@ -20,6 +20,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tirewear/common/units.h"
@@ -337,6 +338,40 @@ TEST(RearAxle, FrictionWorkIsTheIntegralOfFrictionPower) {
   }
   for (const auto& p : r.tires[0].phases) {
     EXPECT_NEAR(integral[p.name], p.friction_energy, 1e-9 * p.friction_energy + 1e-9) << p.name;
+  }
+}
+
+/// The sum of both tires' F_x [N] and the axle's speed [m/s] at the last recorded row of the
+/// constant-speed phase, on a flat road.
+std::pair<double, double> SteadyForceAndSpeed(sim::AxleDrive drive) {
+  sim::Scenario s = Short(Series());
+  s.rig.road.type = sim::RoadType::kFlat;
+  s.rig.axle.drive = drive;
+  const RunResult r = Simulate(s, true);
+  const auto& cols = r.timeseries_columns;
+  auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  std::size_t last = 0;
+  for (std::size_t row = 0; row < r.timeseries_phase.size(); ++row) {
+    if (r.timeseries_phase[row] == "constant") last = row;
+  }
+  const double* row = &r.timeseries[last * cols.size()];
+  return {row[col("left_fx_n")] + row[col("right_fx_n")], row[col("speed_kmh")] / 3.6};
+}
+
+// Newton's second law for the axle's forward motion, m dV/dt = F_x,L + F_x,R - F_0 - rho/2
+// C_d A V^2: at steady speed (after 10 s at 100 km/h on a flat road) the tires carry the drag
+// and the resistance, in both drive modes; within the slip solver's force tolerance per tire
+// (0.5 N, [simulation] slip_force_tolerance_n) for both.
+TEST(RearAxle, AtSteadySpeedTheTiresCarryTheDragInBothDriveModes) {
+  const sim::Scenario s = Series();
+  const auto& a = s.rig.axle;
+  for (const sim::AxleDrive drive : {sim::AxleDrive::kHalfShaft, sim::AxleDrive::kForceDemand}) {
+    const auto [fx, v] = SteadyForceAndSpeed(drive);
+    const double drag = a.resistance + 0.5 * a.air_density * a.drag_area * v * v;
+    EXPECT_NEAR(fx, drag, 2.0 * s.simulation.slip_force_tolerance)
+        << (drive == sim::AxleDrive::kHalfShaft ? "half_shaft" : "force_demand");
   }
 }
 
