@@ -219,10 +219,10 @@ TEST(RearAxlePaper, AccelerationIsFiveToTwentyTimesConstantSpeed) {
 // KNOWN GAP: the model gives the opposite, 557 -> 804 J (both tires) from -0.2 to +0.2
 // arcmin/mm extra. The toe is toe0 + g (s - s_st) with toe0 the static alignment (kept for every
 // setup, as the paper does), and on the class C road the suspension runs on average 7.7 mm into
-// bump at 100 km/h (sd 9 mm: the damper's rebound force, twice its bump force, packs it down),
-// so a more positive gradient adds toe-in to the static 10' toe-in, and g^2 var(s) grows too.
-// What lowers it in the paper (its flexible-body elasto-kinematics, bushing and half-shaft
-// effects on toe while driving) is not in this model; no parameter was chosen to change it.
+// bump at 100 km/h (sd 9 mm; the damper's rebound force, twice its bump force, packs it down:
+// with a symmetric damper the mean is 0.3 mm), so a more positive gradient adds toe-in to the
+// static 10' toe-in, and g^2 var(s) grows too. The mechanism that lowers it in the paper is
+// not identified and not in this model; no parameter was chosen to change it.
 TEST(RearAxlePaperKnownGap, ConstantSpeedFrictionWorkFallsWithAMorePositiveToeGradient) {
   const auto w = GradientRuns(true);
   EXPECT_EQ(ArgMax(w, "constant"), 0u);
