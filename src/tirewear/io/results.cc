@@ -47,6 +47,12 @@ nlohmann::ordered_json ProjectionJson(const ProjectionResult& p, double strip_wi
   nlohmann::ordered_json j;
   j["kind"] = p.linear ? "linear" : "fast_forward";
   PutFields(j, sim::ProjectionFields(p));
+  if (!p.seeds.empty()) {
+    j["seeds"] = p.seeds;
+    nlohmann::ordered_json g = nlohmann::ordered_json::array();
+    for (double m : p.seed_mass) g.push_back(m * 1e3);
+    j["seed_mass_loss_g"] = g;
+  }
   if (!p.strip_mass.empty()) {
     // The lateral wear distribution: grams per mm of tread width, per strip.
     nlohmann::ordered_json g = nlohmann::ordered_json::array();

@@ -184,6 +184,9 @@ std::string UnusedReason(const Scenario& s, std::string_view section, std::strin
     if (!(s.projection.target_distance > 0) && key != "target_distance_km") {
       return "not used while projection.target_distance_km = 0 (the projection is off)";
     }
+    if (OneOf(key, {"num_seeds", "phase_length_km"}) && s.projection.phase.empty()) {
+      return "not used without projection.phase (only a linear projection runs a long phase)";
+    }
     return {};
   }
   return {};
@@ -383,6 +386,10 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"projection.target_distance_km", "project the wear to this distance [km] (0 = off)"},
       {"projection.max_update_depth_mm", "largest depth added by one scaled update [mm]"},
       {"projection.phase", "\"\" = fast-forward the reported phases; else that phase, linearly"},
+      {"projection.num_seeds",
+       "road seeds road.seed, road.seed + 1, ... of the projection runs (0 = off)"},
+      {"projection.phase_length_km",
+       "least length of the projected phase in the projection runs [km] (0 = off)"},
       {"phase.name", "phase name"},
       {"phase.rest", "stationary (cooling): thermal only"},
       {"phase.report", "appear in the summary and in the total"},
@@ -742,6 +749,9 @@ constexpr int kMaxDrivenWheels = 100;
 /// profile.NAME.repeat: the number of the profile's repetitions; the total of integration
 /// steps is bounded separately by [simulation] max_steps.
 constexpr int kMaxProfileRepeat = 1000000;
+/// projection.num_seeds: projection runs, each one a full run of the phases up to the
+/// projected one; 1000 is far beyond the 5 that converge the rear axle's figure.
+constexpr int kMaxProjectionSeeds = 1000;
 
 template <class A, class S>
 void ScenarioFields(A& a, S& s) {
@@ -1085,6 +1095,8 @@ void ProjectionFields(A& a, P& p) {
   a.Num("target_distance_km", p.target_distance, kKm, Check::kNonNegative);
   a.Num("max_update_depth_mm", p.max_update_depth, kMm, Check::kPositive);
   a.Str("phase", p.phase);
+  a.Int("num_seeds", p.num_seeds, 0, kMaxProjectionSeeds);
+  a.Num("phase_length_km", p.phase_length, kKm, Check::kNonNegative);
 }
 
 template <class A, class P>

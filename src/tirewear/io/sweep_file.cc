@@ -248,7 +248,8 @@ bool IsFigure(const std::string& figure, const std::vector<std::string>& phases,
     return true;
   }
   if (owner == "lateral_wear" && in(kSweepLateralWearFigures)) return true;
-  return owner == "projection" && has_projection && in(kSweepProjectionFigures);
+  return owner == "projection" && has_projection &&
+         (in(kSweepProjectionFigures) || in(kSweepProjectionSpreadFigures));
 }
 
 void CheckFigure(const toml::table& root, const std::string& figure, const std::string& source,
@@ -273,6 +274,7 @@ void CheckFigure(const toml::table& root, const std::string& figure, const std::
   if (has_projection) {
     std::string pf;
     for (const auto f : kSweepProjectionFigures) pf += (pf.empty() ? "" : ", ") + std::string(f);
+    for (const auto f : kSweepProjectionSpreadFigures) pf += ", " + std::string(f);
     what += fmt::format(", or projection.FIELD with FIELD one of {}", pf);
   }
   throw InputError(source, line, "sweep.figure", what);

@@ -67,6 +67,10 @@ inline constexpr std::array<std::string_view, 4> kSweepLateralWearFigures = {
 inline constexpr std::array<std::string_view, 6> kSweepProjectionFigures = {
     "target_distance_km", "distance_km", "mass_loss_g",
     "max_worn_depth_mm",  "updates",     "limited_by_tread_depth"};
+/// Projection figures of dedicated projection runs only (projection.num_seeds or
+/// phase_length_km; sim/figures.h): the spread over the road seeds.
+inline constexpr std::array<std::string_view, 4> kSweepProjectionSpreadFigures = {
+    "num_seeds", "phase_distance_km", "mass_loss_sd_g", "mass_loss_cv"};
 
 struct SweepCase {
   int index = 0;  ///< 0-based case number

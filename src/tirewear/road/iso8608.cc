@@ -1,6 +1,8 @@
 #include "tirewear/road/iso8608.h"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -13,6 +15,9 @@
 #include <vector>
 
 #include "tirewear/common/validate.h"
+
+// Eigen's FFT (the kissfft back end, header only, mixed radix for any N) for long profiles.
+#include <unsupported/Eigen/FFT>
 
 namespace tirewear::road {
 namespace {
@@ -178,10 +183,11 @@ std::vector<Iso8608Wave> Iso8608Waves(const Iso8608Params& params) {
   return waves;
 }
 
-RoadProfile GenerateIso8608(const Iso8608Params& params) {
-  const std::vector<Iso8608Wave> waves = Iso8608Waves(params);
-  const auto n = static_cast<std::size_t>(params.NumSamples());
+namespace {
 
+// Direct sum h_k = sum_i a_i C[(m_i k) mod N] - b_i S[(m_i k) mod N] (file comment).
+void DirectSum(const std::vector<Iso8608Wave>& waves, std::size_t n, std::vector<double>* left,
+               std::vector<double>* right) {
   // C[r], S[r] = cos, sin(2 pi r / N), interleaved so one lookup touches one cache line.
   std::vector<double> table(2 * n);
   for (std::size_t r = 0; r < n; ++r) {
@@ -189,9 +195,6 @@ RoadProfile GenerateIso8608(const Iso8608Params& params) {
     table[2 * r] = std::cos(angle);
     table[2 * r + 1] = std::sin(angle);
   }
-
-  std::vector<double> left(n, 0.0);
-  std::vector<double> right(n, 0.0);
   for (const Iso8608Wave& wave : waves) {
     // A cos(theta + phi) = a cos(theta) - b sin(theta), a = A cos(phi), b = A sin(phi).
     const double al = wave.amplitude * std::cos(wave.phase_left);
@@ -203,11 +206,87 @@ RoadProfile GenerateIso8608(const Iso8608Params& params) {
     for (std::size_t k = 0; k < n; ++k) {
       const double c = table[2 * r];
       const double s = table[2 * r + 1];
-      left[k] += al * c - bl * s;
-      right[k] += ar * c - br * s;
+      (*left)[k] += al * c - bl * s;
+      (*right)[k] += ar * c - br * s;
       r += m;
       if (r >= n) r -= n;
     }
+  }
+}
+
+// The same sum by one inverse FFT per track: with X[m_i] = A_i e^{i phi_i} (zero elsewhere),
+// h_k = Re sum_m X[m] e^{2 pi i m k / N} = sum_i A_i cos(2 pi m_i k / N + phi_i).
+void FftSum(const std::vector<Iso8608Wave>& waves, std::size_t n, std::vector<double>* left,
+            std::vector<double>* right) {
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::Unscaled);  // no 1/N: the plain sum above
+  std::vector<std::complex<double>> spectrum(n);
+  std::vector<std::complex<double>> signal(n);
+  for (int track = 0; track < 2; ++track) {
+    std::fill(spectrum.begin(), spectrum.end(), std::complex<double>(0.0, 0.0));
+    for (const Iso8608Wave& wave : waves) {
+      const double phase = track == 0 ? wave.phase_left : wave.phase_right;
+      spectrum[static_cast<std::size_t>(wave.harmonic)] = std::polar(wave.amplitude, phase);
+    }
+    fft.inv(signal, spectrum);
+    std::vector<double>& out = track == 0 ? *left : *right;
+    for (std::size_t k = 0; k < n; ++k) out[k] = signal[k].real();
+  }
+}
+
+}  // namespace
+
+std::int64_t Iso8608FftWork(std::int64_t n) {
+  // kissfft runs a radix-p pass of O(N p) for each prime factor p of N (p = 2, 3, 4, 5 have
+  // their own butterflies): the sum of the prime factors, with multiplicity, times N.
+  std::int64_t sum = 0;
+  std::int64_t rest = n;
+  for (std::int64_t p = 2; p * p <= rest; ++p) {
+    while (rest % p == 0) {
+      sum += p;
+      rest /= p;
+    }
+  }
+  if (rest > 1) sum += rest;
+  return sum;
+}
+
+std::int64_t Iso8608SmoothCount(std::int64_t n) {
+  for (std::int64_t m = std::max<std::int64_t>(n, 1);; ++m) {
+    std::int64_t r = m;
+    for (std::int64_t p : {2, 3, 5}) {
+      while (r % p == 0) r /= p;
+    }
+    if (r == 1) return m;
+  }
+}
+
+bool Iso8608UsesFft(const Iso8608Params& params, std::size_t num_waves) {
+  switch (params.method) {
+    case Iso8608Method::kDirect:
+      return false;
+    case Iso8608Method::kFft:
+      return true;
+    case Iso8608Method::kAuto:
+      break;
+  }
+  // The direct sum costs N K; the FFT about N times the sum of N's prime factors per track
+  // (a length whose N has a large prime factor keeps the direct sum: exact either way).
+  const double direct = static_cast<double>(params.NumSamples()) * static_cast<double>(num_waves);
+  const double fft = static_cast<double>(params.NumSamples()) *
+                     static_cast<double>(Iso8608FftWork(params.NumSamples()));
+  return direct > kIso8608DirectWork && fft < direct;
+}
+
+RoadProfile GenerateIso8608(const Iso8608Params& params) {
+  const std::vector<Iso8608Wave> waves = Iso8608Waves(params);
+  const auto n = static_cast<std::size_t>(params.NumSamples());
+  std::vector<double> left(n, 0.0);
+  std::vector<double> right(n, 0.0);
+  if (Iso8608UsesFft(params, waves.size())) {
+    FftSum(waves, n, &left, &right);
+  } else {
+    DirectSum(waves, n, &left, &right);
   }
 
   std::string source = "ISO 8608 class ";

@@ -47,6 +47,12 @@
 //   b_i = A_i sin(phi_i),  C[r] = cos(2 pi r/N),  S[r] = sin(2 pi r/N)
 // (one table, integer phase index, no accumulated round-off); cost O(N K), no sin/cos per
 // sample (measured: about 0.1 s for the default 1 km at 0.05 m with 2820 waves, both tracks).
+// Long profiles: the same sum is an inverse DFT, h_k = Re sum_m X[m] exp(2 pi i m k / N) with
+// X[m_i] = A_i exp(i phi_i), evaluated by one FFT per track (Eigen's kissfft, any N, O(N log N)).
+// Method kAuto (the default) takes the direct sum while N K <= kIso8608DirectWork (every
+// profile up to about 4.2 km at 0.05 m, N K = 56 L^2 with L in m: those realisations are
+// byte-identical to earlier versions) and the FFT above it where that is cheaper (N without a
+// large prime factor); the two agree to rounding (under 1e-11 of sigma, tested).
 // Between samples the profile is linear (RoadProfile). Requires dx < 1/(2 n_max).
 //
 // Assumptions: stationary Gaussian-like road (the sum of many cosines), the ISO fit with
@@ -71,6 +77,12 @@
 #include "tirewear/road/road_profile.h"
 
 namespace tirewear::road {
+
+/// How the cosine sum is evaluated (file comment): both give the same profile to rounding.
+enum class Iso8608Method { kAuto, kDirect, kFft };
+
+/// kAuto's bound on N K (multiply-adds per track) for the direct sum: 1e9 (about 1 s).
+inline constexpr double kIso8608DirectWork = 1e9;
 
 /// ISO 8608 road classes, A (very good) to H (very poor).
 enum class RoadClass { kA, kB, kC, kD, kE, kF, kG, kH };
@@ -98,6 +110,7 @@ struct Iso8608Params {
   std::uint64_t seed = 1;  ///< seed of std::mt19937_64 for the phases
   double coherence = 0.0;  ///< c in [0, 1]: 0 independent tracks, 1 identical
   double waviness = 2.0;   ///< w [-] in [0, 5] (ISO 8608: 2)
+  Iso8608Method method = Iso8608Method::kAuto;  ///< direct sum or FFT (same profile)
 
   /// Throws std::invalid_argument "iso8608.<field> must be <range>, got <value>".
   void Validate() const;
@@ -117,6 +130,16 @@ struct Iso8608Wave {
 
 /// The K waves, in order of increasing frequency. Validates the parameters.
 std::vector<Iso8608Wave> Iso8608Waves(const Iso8608Params& params);
+
+/// The sum of the prime factors of n (with multiplicity): the FFT's work per sample.
+std::int64_t Iso8608FftWork(std::int64_t n);
+
+/// Smallest m >= n whose prime factors are 2, 3 and 5 only (a length for a fast FFT).
+std::int64_t Iso8608SmoothCount(std::int64_t n);
+
+/// Whether GenerateIso8608 takes the FFT for these parameters and K waves: kAuto does where
+/// N K > kIso8608DirectWork and the FFT's work (N Iso8608FftWork(N)) is below N K.
+bool Iso8608UsesFft(const Iso8608Params& params, std::size_t num_waves);
 
 /// The sampled two-track profile: N samples per track from x = 0, step L/N, periodic over L;
 /// source "ISO 8608 class C (seed 42)". Validates the parameters. Bit-identical for equal

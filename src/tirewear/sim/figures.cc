@@ -22,7 +22,7 @@ std::vector<Field> PhaseFields(const PhaseSummary& p) {
 }
 
 std::vector<Field> ProjectionFields(const ProjectionResult& p) {
-  return {
+  std::vector<Field> f = {
       {"target_distance_km", p.target_distance / 1e3},
       {"distance_km", p.distance / 1e3},
       {"mass_loss_g", p.mass_loss * 1e3},
@@ -30,6 +30,14 @@ std::vector<Field> ProjectionFields(const ProjectionResult& p) {
       {"updates", static_cast<double>(p.updates), true},
       {"limited_by_tread_depth", p.limited_by_tread ? 1.0 : 0.0, false, true},
   };
+  if (!p.seeds.empty()) {
+    // Dedicated projection runs: the spread of mass_loss_g (their mean) over the road seeds.
+    f.push_back({"num_seeds", static_cast<double>(p.seeds.size()), true});
+    f.push_back({"phase_distance_km", p.phase_distance / 1e3});
+    f.push_back({"mass_loss_sd_g", p.mass_sd * 1e3});
+    f.push_back({"mass_loss_cv", p.MassCv()});
+  }
+  return f;
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "tirewear/common/errors.h"
 #include "tirewear/common/trace.h"
 #include "tirewear/common/units.h"
+#include "tirewear/road/iso8608.h"
 #include "tirewear/sim/rigs/make_rig.h"
 #include "tirewear/sim/wheel_corner.h"
 #include "tirewear/tire/rubber.h"
@@ -794,9 +795,178 @@ RunResult Simulate(const Scenario& scenario, Rig& rig, const RunOptions& options
   }
 }
 
+namespace {
+
+/// Bound on the repeats of the projected phase in a projection run (as profile.NAME.repeat).
+constexpr double kMaxProjectionRepeats = 1e6;
+
+/// The scenario of one dedicated projection run (ProjectionConfig::Dedicated): the phases up
+/// to the projected one (the later ones dropped), a lead-in copy of it, its profile repeated
+/// `repeats` times under a name of its own, the road seed `seed`, the road `extra_length` longer,
+/// no nested projection runs and no files of its own.
+Scenario ProjectionRunScenario(const Scenario& s, int seed, int repeats, double extra_length) {
+  Scenario v = s;
+  v.projection.num_seeds = 0;
+  v.projection.phase_length = 0.0;
+  v.rig.road.seed = seed;
+  if (extra_length > 0) {
+    // A whole number of steps (road.length stays an integer multiple of road.step), that
+    // number rounded up to one with prime factors 2, 3, 5 only, so that the long road's FFT
+    // (road/iso8608.h) is fast.
+    const double step = v.rig.road.step;
+    const auto n = static_cast<std::int64_t>(std::ceil((v.rig.road.length + extra_length) / step));
+    v.rig.road.length = static_cast<double>(road::Iso8608SmoothCount(n)) * step;
+  }
+  std::vector<PhaseConfig> phases;
+  for (const PhaseConfig& p : s.phases) {
+    if (p.name == s.projection.phase && !p.rest) {
+      // Lead-in: the projected phase once, unreported, so that the transient where the
+      // previous phase hands over (the rear axle's acceleration ending in the constant phase:
+      // 7.6 times the mean wear rate in the first 10 s on one seed, docs/projection.md) is not
+      // projected: the projection is of the phase's steady state.
+      PhaseConfig lead = p;
+      lead.name = p.name + "__lead_in";
+      lead.report = false;
+      phases.push_back(std::move(lead));
+    }
+    phases.push_back(p);
+    if (p.name != s.projection.phase) continue;
+    PhaseConfig& q = phases.back();
+    if (repeats > 1) {
+      if (q.profile.empty() || q.duration > 0) {
+        throw common::InputError(s.source, 0, "projection.phase_length_km",
+                                 "lengthening the projected phase '" + q.name +
+                                     "' needs a phase driven by a [profile] without duration_s");
+      }
+      for (const ProfileConfig& pc : s.profiles) {
+        if (pc.name != q.profile) continue;
+        ProfileConfig copy = pc;
+        if (static_cast<double>(pc.repeat) * repeats > kMaxProjectionRepeats) {
+          throw common::InputError(s.source, 0, "projection.phase_length_km",
+                                   "the projected phase's profile repeated " +
+                                       std::to_string(pc.repeat) + " times already: expected " +
+                                       "a shorter phase_length_km");
+        }
+        copy.name = pc.name + "__projection";
+        copy.repeat = pc.repeat * repeats;
+        q.profile = copy.name;
+        v.profiles.push_back(std::move(copy));
+        break;
+      }
+    }
+    break;
+  }
+  v.phases = std::move(phases);
+  return v;
+}
+
+/// Mean of the dedicated projection runs' linear projections (per tire and summed), with the
+/// spread over the seeds.
+void MeanOfProjectionRuns(const std::vector<int>& seeds, const std::vector<RunResult>& runs,
+                          double phase_distance, RunResult* r) {
+  const double n = static_cast<double>(runs.size());
+  const auto mean_of = [&](auto get) {
+    ProjectionResult m = get(runs[0]);
+    m.mass_loss = m.max_depth = m.distance = 0.0;
+    m.updates = 0;
+    m.limited_by_tread = false;
+    for (double& x : m.strip_mass) x = 0.0;
+    for (const RunResult& run : runs) {
+      const ProjectionResult& p = get(run);
+      m.mass_loss += p.mass_loss / n;
+      m.max_depth += p.max_depth / n;
+      m.distance += p.distance / n;
+      m.limited_by_tread = m.limited_by_tread || p.limited_by_tread;
+      for (std::size_t j = 0; j < m.strip_mass.size() && j < p.strip_mass.size(); ++j) {
+        m.strip_mass[j] += p.strip_mass[j] / n;
+      }
+      m.seed_mass.push_back(p.mass_loss);
+    }
+    double ss = 0.0;
+    for (double x : m.seed_mass) ss += (x - m.mass_loss) * (x - m.mass_loss);
+    m.mass_sd = runs.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
+    m.seeds = seeds;
+    m.phase_distance = phase_distance;
+    return m;
+  };
+  r->projection =
+      mean_of([](const RunResult& run) -> const ProjectionResult& { return run.projection; });
+  for (std::size_t i = 0; i < r->tires.size(); ++i) {
+    r->tires[i].projection = mean_of(
+        [i](const RunResult& run) -> const ProjectionResult& { return run.tires[i].projection; });
+  }
+}
+
+}  // namespace
+
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const std::unique_ptr<Rig> rig = MakeRig(scenario);
-  return Simulate(scenario, *rig, options);
+  RunResult r;
+  {
+    const std::unique_ptr<Rig> rig = MakeRig(scenario);
+    r = Simulate(scenario, *rig, options);
+  }
+  if (!scenario.projection.Dedicated() || !options.stop_after_phase.empty() ||
+      scenario.projection.target_distance <= 0 || r.end_of_life.reached) {
+    return r;
+  }
+  // The projected phase's distance in the scenario's own run sets the repeats of its profile.
+  double phase_distance = 0.0;
+  for (const PhaseSummary& p : r.phases) {
+    if (p.name == scenario.projection.phase) phase_distance = p.distance;
+  }
+  if (!(phase_distance > 0)) {
+    throw common::InputError(
+        scenario.source, 0, "projection.phase",
+        "the projected phase '" + scenario.projection.phase + "' rolls no distance");
+  }
+  // Repeats of the projected phase's profile, bounded like profile.NAME.repeat (1e6) before
+  // the cast; the run budget ([simulation] max_steps, max_memory_mb) then bounds the runs.
+  const double wanted = std::ceil(scenario.projection.phase_length / phase_distance - 1e-9);
+  if (!(wanted <= kMaxProjectionRepeats)) {
+    throw common::InputError(
+        scenario.source, 0, "projection.phase_length_km",
+        fmt::format("expected at most {:g} times the projected phase's {:.6g} km, got {:.6g} km",
+                    kMaxProjectionRepeats, phase_distance / 1e3,
+                    scenario.projection.phase_length / 1e3));
+  }
+  const int repeats = std::max(1, static_cast<int>(wanted));
+  const double extra_length =
+      scenario.rig.road.type == RoadType::kIso8608 ? phase_distance * (repeats + 1) : 0.0;
+  // The projection runs' road holds (road.length + extra) / road.step samples per track,
+  // bounded by the ISO 8608 generator's 5e7 (road/iso8608.cc).
+  if (extra_length > 0 &&
+      (scenario.rig.road.length + extra_length) / scenario.rig.road.step > 5e7) {
+    throw common::InputError(
+        scenario.source, 0, "projection.phase_length_km",
+        fmt::format("the projection runs' road of {:.6g} km at road.step_mm = {:g} would need "
+                    "more than 5e7 samples: expected a shorter phase_length_km",
+                    (scenario.rig.road.length + extra_length) / 1e3, scenario.rig.road.step * 1e3));
+  }
+  const int num_seeds = std::max(1, scenario.projection.num_seeds);
+  std::vector<int> seeds;
+  std::vector<RunResult> runs;
+  RunOptions quiet;
+  quiet.record_timeseries = false;
+  for (int k = 0; k < num_seeds; ++k) {
+    const int seed = scenario.rig.road.seed + k;
+    const Scenario v = ProjectionRunScenario(scenario, seed, repeats, extra_length);
+    if (options.progress) {
+      quiet.progress = [&options, k, num_seeds](double f, const std::string& where) {
+        options.progress((k + f) / num_seeds, "projection run " + std::to_string(k + 1) + "/" +
+                                                  std::to_string(num_seeds) + ", " + where);
+      };
+    }
+    const std::unique_ptr<Rig> rig = MakeRig(v);
+    runs.push_back(Simulate(v, *rig, quiet));
+    seeds.push_back(seed);
+    r.warnings.Merge(runs.back().warnings);
+  }
+  double run_phase_distance = 0.0;
+  for (const PhaseSummary& p : runs[0].phases) {
+    if (p.name == scenario.projection.phase) run_phase_distance = p.distance;
+  }
+  MeanOfProjectionRuns(seeds, runs, run_phase_distance, &r);
+  return r;
 }
 
 }  // namespace tirewear::sim

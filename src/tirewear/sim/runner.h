@@ -61,6 +61,14 @@ struct ProjectionResult {
   int updates = 0;                 ///< scaled updates applied
   bool limited_by_tread = false;   ///< stopped at the minimum tread depth
   std::vector<double> strip_mass;  ///< linear projection: mass lost per strip (N_y) [kg]
+  /// Dedicated projection runs (ProjectionConfig::Dedicated): the figures above are the means
+  /// over the runs, one per road seed; empty otherwise.
+  std::vector<int> seeds;         ///< the road seed of each run
+  std::vector<double> seed_mass;  ///< mass_loss of each run [kg]
+  double mass_sd = 0.0;           ///< sample standard deviation of seed_mass (n - 1) [kg]
+  double phase_distance = 0.0;    ///< distance the projected phase rolled in each run [m]
+  /// mass_sd / mass_loss, the coefficient of variation over the seeds (0 with one seed).
+  double MassCv() const { return mass_loss > 0 ? mass_sd / mass_loss : 0.0; }
 };
 
 /// The end of tread life: the first tire whose deepest worn point reached the tread depth less

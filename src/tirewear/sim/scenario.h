@@ -218,10 +218,24 @@ struct OutputConfig {
 /// distance or the tread-depth limit (docs/model_reference.md, wear laws and tread state). Off when
 /// target_distance = 0. With `phase` set, the projection is linear instead: that phase's wear
 /// scaled to target_distance, as Schuette and Sextro project the constant-speed phase to 40,000 km.
+///
+/// Converged linear projection (docs/projection.md): with num_seeds > 0 or phase_length > 0 the
+/// projected figure no longer comes from the scenario's own (short) phase. For each road seed
+/// road.seed, road.seed + 1, ..., road.seed + num_seeds - 1 (one seed, road.seed, when
+/// num_seeds = 0), a projection run repeats the phases up to the projected one, the projected
+/// phase's profile repeated until it rolls at least phase_length (0 = once), on a road of
+/// road.length + that distance (so that the long phase never rolls the same road twice), and
+/// drops the later phases; each run's linear projection is taken, and the projection reported
+/// is their mean, with the spread over the seeds. The scenario's own phases and figures are
+/// unchanged (the 10 s phases of the friction-work figures stay as they are).
 struct ProjectionConfig {
   double target_distance = 0.0;      ///< [m]
   double max_update_depth = 0.1e-3;  ///< largest depth added by one scaled update [m]
   std::string phase;                 ///< "" = fast-forward the reported phases; else linear
+  int num_seeds = 0;                 ///< road seeds of the projection runs (0 = off)
+  double phase_length = 0.0;         ///< least length of the projected phase [m] (0 = off)
+  /// True when the projection comes from dedicated projection runs (above).
+  bool Dedicated() const { return !phase.empty() && (num_seeds > 0 || phase_length > 0); }
 };
 
 struct Scenario {

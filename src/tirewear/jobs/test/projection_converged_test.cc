@@ -1,0 +1,199 @@
+// The converged 40,000 km projection of the rear axle (docs/projection.md): Schuette and
+// Sextro, "Tire Wear Reduction Based on an Extended Multibody Rear Axle Model", Vehicles 2021,
+// 3(2), 233-256, section 5 and table 6 project the constant 100 km/h phase on an ISO 8608
+// class C road to 40,000 km. Issue 11 (item 4): 278 m of road extrapolated 144,000 times gave
+// 206-929 g per tire over five road seeds; the projection must use enough road that the
+// coefficient of variation (sd / mean) of the projected mass over 5 road seeds is under 5 %,
+// and report that spread in summary.json.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#ifndef TIREWEAR_BINARY
+#define TIREWEAR_BINARY "tirewear"
+#endif
+#ifndef TIREWEAR_SOURCE_DIR
+#define TIREWEAR_SOURCE_DIR "."
+#endif
+
+namespace tirewear::projection_test {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// The issue's criterion: CV over 5 seeds below 5 %.
+constexpr double kIssueCv = 0.05;
+constexpr int kIssueSeeds = 5;
+// Road length of the projected phase per seed: the length docs/projection.md sizes from the
+// measured CV against road length (the CV falls as 1 / sqrt(length): the wear samples are
+// uncorrelated beyond 1 s, and a few load peaks carry a large share).
+constexpr double kConvergedKm = 20.0;
+
+struct Outcome {
+  int status = 0;
+  std::string output;
+};
+
+// Runs `tirewear ARGS` under coreutils `timeout` (a hang becomes exit 124; no speed asserted).
+Outcome Tirewear(const std::string& args, int timeout_s = 120) {
+  const std::string cmd = "timeout " + std::to_string(timeout_s) + " " +
+                          std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
+  const int st = pclose(pipe);
+  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return o;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int LineIn(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  EXPECT_NE(pos, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+class ProjectionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("tirewear_" + std::string(info->test_suite_name()) + "_" +
+                                        info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// The series scenario with `projection` lines added to its [projection] section and no
+  /// time series, written to dir_/name.
+  fs::path Series(const std::string& name, const std::string& projection) {
+    std::string text = ReadFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
+    const std::string anchor = "[projection]\n";
+    const auto at = text.find(anchor);
+    EXPECT_NE(at, std::string::npos);
+    text.insert(at + anchor.size(), projection);
+    const std::string rate = "timeseries_rate_hz = ";
+    const auto r = text.find(rate);
+    EXPECT_NE(r, std::string::npos);
+    text.replace(r, text.find('\n', r) - r, rate + "0.0");
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ProjectionTest, FiveSeedsConvergeWithinTheIssueCvAndTheSpreadIsInSummaryJson) {
+  const fs::path s = Series(
+      "series.toml", "num_seeds = 5\nphase_length_km = " + std::to_string(kConvergedKm) + "\n");
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'", 800);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const auto j = nlohmann::json::parse(ReadFile(dir_ / "out" / "summary.json"));
+  for (const auto& t : j.at("tires")) {
+    const auto& p = t.at("projection");
+    SCOPED_TRACE(t.at("name").get<std::string>());
+    ASSERT_EQ(p.at("seeds").size(), static_cast<std::size_t>(kIssueSeeds));
+    EXPECT_EQ(p.at("seeds"), nlohmann::json({1, 2, 3, 4, 5}));  // road.seed = 1, then +1 each
+    EXPECT_EQ(p.at("num_seeds").get<int>(), kIssueSeeds);
+    // The projected phase rolled at least the asked length (whole 10 s repeats of 278 m).
+    EXPECT_GE(p.at("phase_distance_km").get<double>(), kConvergedKm - 1e-9);
+    const auto& m = p.at("seed_mass_loss_g");
+    // Mean and sample standard deviation recomputed from the per-seed masses.
+    double mean = 0.0;
+    for (const auto& x : m) mean += x.get<double>() / kIssueSeeds;
+    double ss = 0.0;
+    for (const auto& x : m) ss += (x.get<double>() - mean) * (x.get<double>() - mean);
+    const double sd = std::sqrt(ss / (kIssueSeeds - 1));
+    EXPECT_NEAR(p.at("mass_loss_g").get<double>(), mean, 1e-9 * mean);
+    EXPECT_NEAR(p.at("mass_loss_sd_g").get<double>(), sd, 1e-9 * mean);
+    EXPECT_NEAR(p.at("mass_loss_cv").get<double>(), sd / mean, 1e-9);
+    EXPECT_LT(sd / mean, kIssueCv) << "the issue's convergence criterion";
+    EXPECT_NEAR(p.at("distance_km").get<double>(), 40000.0, 1e-6);
+  }
+  // The scenario's own 10 s phases stay as they are: the constant phase rolls 10 s at
+  // 100 km/h (0.2778 km), the projection runs do not change it.
+  for (const auto& ph : j.at("phases")) {
+    if (ph.at("name") == "constant") {
+      EXPECT_NEAR(ph.at("distance_km").get<double>(), 0.27778, 1e-4);
+    }
+  }
+}
+
+TEST_F(ProjectionTest, SameSeedsGiveByteIdenticalSummaries) {
+  // Determinism (common rules): two runs of the same scenario, byte-identical summary.json.
+  const fs::path s = Series("series.toml", "num_seeds = 2\nphase_length_km = 0.5\n");
+  std::string first;
+  for (const char* out : {"a", "b"}) {
+    const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / out).string() + "'");
+    ASSERT_EQ(o.status, 0) << o.output;
+  }
+  EXPECT_EQ(ReadFile(dir_ / "a" / "summary.json"), ReadFile(dir_ / "b" / "summary.json"));
+  const auto j = nlohmann::json::parse(ReadFile(dir_ / "a" / "summary.json"));
+  EXPECT_EQ(j.at("tires")[0].at("projection").at("seeds"), nlohmann::json({1, 2}));
+}
+
+// Hostile inputs: exit 2 and a message naming the file, the line and the key.
+TEST_F(ProjectionTest, RefusesANegativeSeedCount) {
+  const fs::path s = Series("bad.toml", "num_seeds = -1\n");
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(o.status, 2) << o.output;
+  const int line = LineIn(ReadFile(s), "num_seeds = -1");
+  EXPECT_THAT(o.output, HasSubstr("bad.toml:" + std::to_string(line) +
+                                  ": key 'projection.num_seeds': expected an integer in [0, "
+                                  "1000], got -1"));
+}
+
+TEST_F(ProjectionTest, RefusesANegativePhaseLength) {
+  const fs::path s = Series("bad.toml", "phase_length_km = -3.0\n");
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(o.status, 2) << o.output;
+  const int line = LineIn(ReadFile(s), "phase_length_km = -3.0");
+  EXPECT_THAT(o.output, HasSubstr("bad.toml:" + std::to_string(line) +
+                                  ": key 'projection.phase_length_km': expected a number >= 0"));
+}
+
+TEST_F(ProjectionTest, RefusesSeedsWithoutALinearProjectionPhase) {
+  // Without projection.phase the projection fast-forwards the whole cycle: no long phase to run.
+  fs::path s = Series("bad.toml", "num_seeds = 3\n");
+  std::string text = ReadFile(s);
+  const std::string phase_line = "phase = \"constant\"";
+  text.replace(text.find(phase_line),
+               text.find('\n', text.find(phase_line)) - text.find(phase_line), "");
+  std::ofstream(s) << text;
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(o.status, 2) << o.output;
+  const int line = LineIn(text, "num_seeds = 3");
+  EXPECT_THAT(o.output, HasSubstr("bad.toml:" + std::to_string(line) +
+                                  ": key 'projection.num_seeds': not "
+                                  "used without projection.phase"));
+}
+
+TEST_F(ProjectionTest, RefusesAPhaseLengthBeyondTheRoadGenerator) {
+  // 3e6 km at road.step_mm = 50 would be 6e10 samples per track (the generator takes 5e7).
+  const fs::path s = Series("bad.toml", "phase_length_km = 3000000.0\n");
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("bad.toml: key 'projection.phase_length_km': "));
+}
+
+}  // namespace
+}  // namespace tirewear::projection_test
