@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #ifndef TIREWEAR_BINARY
 #define TIREWEAR_BINARY "tirewear"
@@ -34,9 +35,8 @@ using ::testing::HasSubstr;
 // The issue's criterion: CV over 5 seeds below 5 %.
 constexpr double kIssueCv = 0.05;
 constexpr int kIssueSeeds = 5;
-// Road length of the projected phase per seed: the length docs/projection.md sizes from the
-// measured CV against road length (the CV falls as 1 / sqrt(length): the wear samples are
-// uncorrelated beyond 1 s, and a few load peaks carry a large share).
+// Road length of the projected phase per seed for the convergence test: 20 km, 72 times the
+// paper's 10 s phase (docs/projection.md: the CV measured against road length, 0.28-20 km).
 constexpr double kConvergedKm = 20.0;
 
 struct Outcome {
@@ -84,6 +84,7 @@ class ProjectionTest : public ::testing::Test {
 
   /// The series scenario with `projection` lines added to its [projection] section and no
   /// time series, written to dir_/name.
+ public:
   fs::path Series(const std::string& name, const std::string& projection) {
     std::string text = ReadFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
     const std::string anchor = "[projection]\n";
@@ -99,25 +100,30 @@ class ProjectionTest : public ::testing::Test {
     return p;
   }
 
+ protected:
   fs::path dir_;
 };
 
-TEST_F(ProjectionTest, FiveSeedsConvergeWithinTheIssueCvAndTheSpreadIsInSummaryJson) {
-  const fs::path s = Series(
-      "series.toml", "num_seeds = 5\nphase_length_km = " + std::to_string(kConvergedKm) + "\n");
-  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir_ / "out").string() + "'", 800);
-  ASSERT_EQ(o.status, 0) << o.output;
-  const auto j = nlohmann::json::parse(ReadFile(dir_ / "out" / "summary.json"));
-  for (const auto& t : j.at("tires")) {
-    const auto& p = t.at("projection");
-    SCOPED_TRACE(t.at("name").get<std::string>());
-    ASSERT_EQ(p.at("seeds").size(), static_cast<std::size_t>(kIssueSeeds));
+/// Runs the series scenario with 5 seeds of `km` each and checks the spread that
+/// summary.json reports against its per-seed masses; returns each tire's CV.
+std::vector<double> RunFiveSeeds(ProjectionTest* t, const fs::path& dir, double km) {
+  const fs::path s =
+      t->Series("series.toml", "num_seeds = 5\nphase_length_km = " + std::to_string(km) + "\n");
+  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir / "out").string() + "'", 800);
+  EXPECT_EQ(o.status, 0) << o.output;
+  std::vector<double> cv;
+  if (o.status != 0) return cv;
+  const auto j = nlohmann::json::parse(ReadFile(dir / "out" / "summary.json"));
+  for (const auto& tire : j.at("tires")) {
+    const auto& p = tire.at("projection");
+    SCOPED_TRACE(tire.at("name").get<std::string>());
     EXPECT_EQ(p.at("seeds"), nlohmann::json({1, 2, 3, 4, 5}));  // road.seed = 1, then +1 each
     EXPECT_EQ(p.at("num_seeds").get<int>(), kIssueSeeds);
     // The projected phase rolled at least the asked length (whole 10 s repeats of 278 m).
-    EXPECT_GE(p.at("phase_distance_km").get<double>(), kConvergedKm - 1e-9);
+    EXPECT_GE(p.at("phase_distance_km").get<double>(), km - 1e-9);
     const auto& m = p.at("seed_mass_loss_g");
-    // Mean and sample standard deviation recomputed from the per-seed masses.
+    EXPECT_EQ(m.size(), static_cast<std::size_t>(kIssueSeeds));
+    // Mean and sample standard deviation (n - 1) recomputed from the per-seed masses.
     double mean = 0.0;
     for (const auto& x : m) mean += x.get<double>() / kIssueSeeds;
     double ss = 0.0;
@@ -126,15 +132,36 @@ TEST_F(ProjectionTest, FiveSeedsConvergeWithinTheIssueCvAndTheSpreadIsInSummaryJ
     EXPECT_NEAR(p.at("mass_loss_g").get<double>(), mean, 1e-9 * mean);
     EXPECT_NEAR(p.at("mass_loss_sd_g").get<double>(), sd, 1e-9 * mean);
     EXPECT_NEAR(p.at("mass_loss_cv").get<double>(), sd / mean, 1e-9);
-    EXPECT_LT(sd / mean, kIssueCv) << "the issue's convergence criterion";
     EXPECT_NEAR(p.at("distance_km").get<double>(), 40000.0, 1e-6);
+    cv.push_back(sd / mean);
   }
   // The scenario's own 10 s phases stay as they are: the constant phase rolls 10 s at
-  // 100 km/h (0.2778 km), the projection runs do not change it.
-  for (const auto& ph : j.at("phases")) {
+  // 100 km/h (0.27778 km); the projection runs do not change it.
+  for (const auto& ph : j.at("tires")[0].at("phases")) {
     if (ph.at("name") == "constant") {
       EXPECT_NEAR(ph.at("distance_km").get<double>(), 0.27778, 1e-4);
     }
+  }
+  return cv;
+}
+
+TEST_F(ProjectionTest, SpreadOverFiveSeedsIsInSummaryJson) {
+  // A short road (1 km per seed): this test checks what summary.json reports, not convergence.
+  EXPECT_EQ(RunFiveSeeds(this, dir_, 1.0).size(), 2U);
+}
+
+// Issue 11 item 4: CV over 5 seeds under 5 %. Known gap: with the physics of this branch a
+// rear wheel that lifts off on the class C road spins up (slip ratio reaching 1.0 for about
+// 0.1 s on seed 2 of a 20 km phase) and grinds at touchdown; one such event carries up to
+// 75 % of a 20 km phase's wear (docs/projection.md), so the spread over seeds does not fall
+// with road length (CV 0.45 / 0.26 at 20 km). The half-shaft drive of issue 11 item 2 (the
+// wheel's rotation driven through the half shaft, as the paper models it) is expected to
+// remove the spin-up; rerun then.
+class ProjectionKnownGap : public ProjectionTest {};
+
+TEST_F(ProjectionKnownGap, FiveSeedsConvergeWithinTheIssueCv) {
+  for (double cv : RunFiveSeeds(this, dir_, kConvergedKm)) {
+    EXPECT_LT(cv, kIssueCv) << "the issue's convergence criterion";
   }
 }
 

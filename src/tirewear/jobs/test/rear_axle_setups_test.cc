@@ -42,7 +42,7 @@ constexpr int kFinal = 17;
 int CaseOf(int setup) { return setup - 22; }  // 23 -> case 1 ... 38 -> case 16
 
 /// Projected 40,000 km mass per wheel [g] of every case, in case order.
-std::vector<double> ProjectedMasses() {
+std::vector<double> RunCases() {
   const std::string dir = TIREWEAR_SOURCE_DIR "/scenarios";
   const io::SweepSpec spec = io::ReadSweepFile(dir + "/rear_axle_setups.toml");
   std::vector<double> mass(spec.cases.size(), 0.0);
@@ -74,6 +74,13 @@ std::vector<double> ProjectedMasses() {
   return mass;
 }
 
+/// RunCases once per process (ctest runs each test in its own process; a plain run of the
+/// test binary shares it between the tests).
+const std::vector<double>& ProjectedMasses() {
+  static const std::vector<double> masses = RunCases();
+  return masses;
+}
+
 double Mass(const std::vector<double>& m, int setup) {
   return m[static_cast<std::size_t>(CaseOf(setup))];
 }
@@ -81,7 +88,7 @@ double Mass(const std::vector<double>& m, int setup) {
 // Table 6: setups 29 and 30 below the series, 23 and 38 above (Schuette and Sextro 2021,
 // section 5: 419 / 428 g against 470 g; 575 / 560 g).
 TEST(RearAxleSetupsKnownGap, Table6Setups29And30BelowSeries23And38Above) {
-  const std::vector<double> m = ProjectedMasses();
+  const std::vector<double>& m = ProjectedMasses();
   const double series = m[kSeries];
   EXPECT_LT(Mass(m, 29), series);
   EXPECT_LT(Mass(m, 30), series);
@@ -96,7 +103,7 @@ TEST(RearAxleSetupsKnownGap, Table6Setups29And30BelowSeries23And38Above) {
 // among 23-29; figure 21b: "a more negative camber angle gradient in combination with a
 // positive toe angle gradient causes a reduction": 30 lowest, 38 highest among 30-38.
 TEST(RearAxleSetupsKnownGap, ToeAndCamberGradientOrderAtConstantSpeed) {
-  const std::vector<double> m = ProjectedMasses();
+  const std::vector<double>& m = ProjectedMasses();
   for (int setup = 24; setup <= 28; ++setup) {
     EXPECT_GT(Mass(m, 23), Mass(m, setup)) << "setup " << setup;
     EXPECT_LT(Mass(m, 29), Mass(m, setup)) << "setup " << setup;
