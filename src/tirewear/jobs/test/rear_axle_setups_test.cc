@@ -13,6 +13,16 @@
 // length): every setup sees the same road seeds, so the comparison between setups is paired.
 // Where a statement fails with the committed gradients it is kept with the paper's band in a
 // *KnownGap* suite (ctest label known_gap, excluded), with the reason.
+//
+// Known gap (both tests below), measured with scripts/table6.sh (5 seeds x 10 km, the paired
+// seeds give smooth trends): on this branch a more positive toe gradient RAISES the projected
+// wear monotonically (setup 23 -14 %, 29 +23 % against the series), the camber gradient moves
+// it by under 1 % (setup 30 +0.7 %, 38 +0.2 %), and the final setup, carrying setup 29's toe
+// gradient, is +23 %. The paper's toe direction is reversed and its camber effect absent: the
+// issue's "ours now" column (positive toe gradient raises friction work; camber under 0.3 %)
+// persists with the reconstructed gradients. The axle physics of issue 11 items 1-2 (ride
+// height with per-setup preload, the axle's share of inertia, the half-shaft drive) is what
+// the issue names as the likely cause; rerun these after it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
