@@ -132,7 +132,13 @@ std::vector<double> RunFiveSeeds(ProjectionTest* t, const fs::path& dir, double 
     EXPECT_NEAR(p.at("mass_loss_g").get<double>(), mean, 1e-9 * mean);
     EXPECT_NEAR(p.at("mass_loss_sd_g").get<double>(), sd, 1e-9 * mean);
     EXPECT_NEAR(p.at("mass_loss_cv").get<double>(), sd / mean, 1e-9);
-    EXPECT_NEAR(p.at("distance_km").get<double>(), 40000.0, 1e-6);
+    // The mean distance: 40,000 km unless a seed's run reached the tread-depth limit first
+    // (the linear projection cuts that seed's run there; limited_by_tread_depth says so).
+    if (p.at("limited_by_tread_depth").get<bool>()) {
+      EXPECT_LT(p.at("distance_km").get<double>(), 40000.0);
+    } else {
+      EXPECT_NEAR(p.at("distance_km").get<double>(), 40000.0, 1e-6);
+    }
     cv.push_back(sd / mean);
   }
   // The scenario's own 10 s phases stay as they are: the constant phase rolls 10 s at
