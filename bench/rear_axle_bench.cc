@@ -14,6 +14,9 @@ namespace {
 void BM_RearAxleManeuver(benchmark::State& state) {
   tirewear::sim::Scenario s =
       tirewear::io::ReadScenarioFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
+  // The 35 s maneuver alone: the converged multi-seed projection (about a minute) is off.
+  s.projection.num_seeds = 0;
+  s.projection.phase_length = 0.0;
   // Patch every step when the argument is 0 (the 1 kHz reference), else the scenario's rate.
   if (state.range(0) == 0) s.simulation.patch_time_step = 0.0;
   tirewear::sim::RunOptions opt;

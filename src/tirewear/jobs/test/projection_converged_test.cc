@@ -35,9 +35,9 @@ using ::testing::HasSubstr;
 // The issue's criterion: CV over 5 seeds below 5 %.
 constexpr double kIssueCv = 0.05;
 constexpr int kIssueSeeds = 5;
-// Road length of the projected phase per seed for the convergence test: 20 km, 72 times the
-// paper's 10 s phase (docs/projection.md: the CV measured against road length, 0.28-20 km).
-constexpr double kConvergedKm = 20.0;
+// Road length of the projected phase per seed for the convergence test: 10 km, the shipped
+// scenario's phase_length_km (36 times the paper's 10 s phase).
+constexpr double kConvergedKm = 10.0;
 
 struct Outcome {
   int status = 0;
@@ -87,6 +87,11 @@ class ProjectionTest : public ::testing::Test {
  public:
   fs::path Series(const std::string& name, const std::string& projection) {
     std::string text = ReadFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
+    // The shipped scenario's own num_seeds / phase_length_km lines give way to the test's.
+    for (const std::string key : {"num_seeds = ", "phase_length_km = "}) {
+      const auto k = text.find("\n" + key);
+      if (k != std::string::npos) text.erase(k + 1, text.find('\n', k + 1) - k);
+    }
     const std::string anchor = "[projection]\n";
     const auto at = text.find(anchor);
     EXPECT_NE(at, std::string::npos);
@@ -141,11 +146,15 @@ std::vector<double> RunFiveSeeds(ProjectionTest* t, const fs::path& dir, double 
     }
     cv.push_back(sd / mean);
   }
-  // The scenario's own 10 s phases stay as they are: the constant phase rolls 10 s at
-  // 100 km/h (0.27778 km); the projection runs do not change it.
+  // The scenario's own 10 s phases stay as they are: the constant phase lasts 10 s at the
+  // profile's 100 km/h (0.27778 km). With the half-shaft drive the axle's speed follows the
+  // imposed wheel rotation, V = Omega R_e / (1 + kappa), so its distance differs from the
+  // profile's by the tires' slip, well under 1 % at these forces (a slip of 1 % would need about
+  // 0.3 F_z of drive force on a K_x of about 29 F_z).
   for (const auto& ph : j.at("tires")[0].at("phases")) {
     if (ph.at("name") == "constant") {
-      EXPECT_NEAR(ph.at("distance_km").get<double>(), 0.27778, 1e-4);
+      EXPECT_DOUBLE_EQ(ph.at("duration_s").get<double>(), 10.0);
+      EXPECT_NEAR(ph.at("distance_km").get<double>(), 0.27778, 0.01 * 0.27778);
     }
   }
   return cv;
@@ -156,16 +165,11 @@ TEST_F(ProjectionTest, SpreadOverFiveSeedsIsInSummaryJson) {
   EXPECT_EQ(RunFiveSeeds(this, dir_, 1.0).size(), 2U);
 }
 
-// Issue 11 item 4: CV over 5 seeds under 5 %. Known gap: with the physics of this branch a
-// rear wheel that lifts off on the class C road spins up (slip ratio reaching 1.0 for about
-// 0.1 s on seed 2 of a 20 km phase) and grinds at touchdown; one such event carries up to
-// 75 % of a 20 km phase's wear (docs/projection.md), so the spread over seeds does not fall
-// with road length (CV 0.45 / 0.26 at 20 km). The half-shaft drive of issue 11 item 2 (the
-// wheel's rotation driven through the half shaft, as the paper models it) is expected to
-// remove the spin-up; rerun then.
-class ProjectionKnownGap : public ProjectionTest {};
-
-TEST_F(ProjectionKnownGap, FiveSeedsConvergeWithinTheIssueCv) {
+// Issue 11 item 4: CV over 5 seeds under 5 %, on the shipped scenario's 10 km per seed. Before
+// the half-shaft drive of issue 11 item 2 a lifted rear wheel spun up under the force demand
+// and ground at touchdown; single events carried up to 75 % of a phase's wear and the CV did not
+// fall with road length (0.45 / 0.26 at 20 km; docs/projection.md).
+TEST_F(ProjectionTest, FiveSeedsConvergeWithinTheIssueCv) {
   for (double cv : RunFiveSeeds(this, dir_, kConvergedKm)) {
     EXPECT_LT(cv, kIssueCv) << "the issue's convergence criterion";
   }

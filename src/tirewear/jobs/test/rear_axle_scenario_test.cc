@@ -37,8 +37,14 @@ namespace {
 
 using namespace ::tirewear::io;  // NOLINT: readers and result writers
 
+// The series scenario with its converged multi-seed projection switched off: the statements
+// below are about the maneuver's 10 s phases (and the single-phase projection of the inner
+// shoulder test); the converged projection has its own tests (projection_converged_test.cc).
 sim::Scenario Series() {
-  return io::ReadScenarioFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
+  sim::Scenario s = io::ReadScenarioFile(TIREWEAR_SOURCE_DIR "/scenarios/rear_axle_series.toml");
+  s.projection.num_seeds = 0;
+  s.projection.phase_length = 0.0;
+  return s;
 }
 
 RunResult Simulate(const sim::Scenario& s, bool record = false) {

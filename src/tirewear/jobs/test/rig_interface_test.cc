@@ -234,6 +234,9 @@ figure = "left.acceleration.friction_energy_j"
 goal = "max"
 [sweep.values]
 "axle.camber_arcmin" = [-30.0, -90.0]
+[projection]
+num_seeds = 0
+phase_length_km = 0.0
 )");
   const io::SweepSpec spec = io::ReadSweepFile(path);
   const jobs::SweepResult r = jobs::RunSweep(spec, TIREWEAR_SOURCE_DIR "/scenarios", path, 2, "");
