@@ -15,14 +15,16 @@
 // *KnownGap* suite (ctest label known_gap, excluded), with the reason.
 //
 // Known gap (both tests below), measured with scripts/table6.sh (5 seeds x 10 km, the paired
-// seeds give smooth trends): on this branch a more positive toe gradient RAISES the projected
-// wear monotonically (setup 23 -14 %, 29 +23 % against the series), the camber gradient moves
-// it by under 1 % (setup 30 +0.7 %, 38 +0.2 %), and the final setup, carrying setup 29's toe
-// gradient, is +23 %. The paper's toe direction is reversed and its camber effect absent: the
-// issue's "ours now" column (positive toe gradient raises friction work; camber under 0.3 %)
-// persists with the reconstructed gradients. The axle physics of issue 11 items 1-2 (ride
-// height with per-setup preload, the axle's share of inertia, the half-shaft drive) is what
-// the issue names as the likely cause; rerun these after it.
+// seeds give smooth trends) after issue 11's axle physics (ride height with per-setup preload,
+// the axle's share of inertia, the half-shaft drive): a more positive toe gradient RAISES the
+// projected wear monotonically (setup 23 -25 %, 29 +44 % against the series), the camber
+// gradient does not move it (setups 30-38 within 0.05 %), and the final setup, carrying setup
+// 29's toe gradient, is +44 %. Why: on the class C road the suspension runs on average about
+// 8 mm into bump at 100 km/h (the damper's rebound force, twice its bump force, packs it
+// down), so a more positive toe gradient adds toe-in to the static 10' toe-in; and the tire's
+// camber thrust is nearly nil (its camber reduction factor 0.95, a fit to the inner-shoulder
+// trend, leaves about 230 N/rad of camber stiffness), so a camber gradient changes almost
+// nothing. No gradient was changed after the first run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
