@@ -27,10 +27,11 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `tirewear ARGS` (in `cwd` when given) under coreutils `timeout 120`: the guard turns a
-/// hang into exit 124, so an exit-code assertion fails; it asserts no speed.
-inline Outcome Tirewear(const std::string& args, const std::string& cwd = "") {
-  std::string cmd = "timeout 120 " + std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
+/// Runs `tirewear ARGS` (in `cwd` when given) under coreutils `timeout` (120 s unless given):
+/// the guard turns a hang into exit 124, so an exit-code assertion fails; it asserts no speed.
+inline Outcome Tirewear(const std::string& args, const std::string& cwd = "", int timeout_s = 120) {
+  std::string cmd = "timeout " + std::to_string(timeout_s) + " " + std::string(TIREWEAR_BINARY) +
+                    " " + args + " 2>&1";
   if (!cwd.empty()) cmd = "cd '" + cwd + "' && " + cmd;
   Outcome o;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -49,8 +50,6 @@ inline std::string ReadFile(const fs::path& p) {
   return ss.str();
 }
 
-/// A fixture with an empty folder dir_ (tirewear_<suite>_<test> under the temp directory),
-/// removed after the test.
 /// The 1-based line of the first occurrence of `needle` in `text` (the line an error names).
 inline int LineIn(const std::string& text, const std::string& needle) {
   const auto pos = text.find(needle);
@@ -66,6 +65,8 @@ speed_kmh = 36.0
 slip_angle_deg = 2.0
 )";
 
+/// A fixture with an empty folder dir_ (tirewear_<suite>_<test>_<pid> under the temp
+/// directory), removed after the test.
 class TempDirTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -7,21 +7,15 @@
 // and report that spread in summary.json.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#ifndef TIREWEAR_BINARY
-#define TIREWEAR_BINARY "tirewear"
-#endif
+#include "cli_support.h"
+
 #ifndef TIREWEAR_SOURCE_DIR
 #define TIREWEAR_SOURCE_DIR "."
 #endif
@@ -29,6 +23,10 @@
 namespace tirewear::projection_test {
 namespace {
 
+using cli_test::LineIn;
+using cli_test::Outcome;
+using cli_test::ReadFile;
+using cli_test::Tirewear;
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
@@ -39,49 +37,7 @@ constexpr int kIssueSeeds = 5;
 // scenario's phase_length_km (36 times the paper's 10 s phase).
 constexpr double kConvergedKm = 10.0;
 
-struct Outcome {
-  int status = 0;
-  std::string output;
-};
-
-// Runs `tirewear ARGS` under coreutils `timeout` (a hang becomes exit 124; no speed asserted).
-Outcome Tirewear(const std::string& args, int timeout_s = 120) {
-  const std::string cmd = "timeout " + std::to_string(timeout_s) + " " +
-                          std::string(TIREWEAR_BINARY) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
-  const int st = pclose(pipe);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int LineIn(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
-
-class ProjectionTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("tirewear_" + std::string(info->test_suite_name()) + "_" +
-                                        info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
+class ProjectionTest : public cli_test::TempDirTest {
   /// The series scenario with `projection` lines added to its [projection] section and no
   /// time series, written to dir_/name.
  public:
@@ -100,13 +56,8 @@ class ProjectionTest : public ::testing::Test {
     const auto r = text.find(rate);
     EXPECT_NE(r, std::string::npos);
     text.replace(r, text.find('\n', r) - r, rate + "0.0");
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
+    return Write(name, text);
   }
-
- protected:
-  fs::path dir_;
 };
 
 /// Runs the series scenario with 5 seeds of `km` each and checks the spread that
@@ -114,7 +65,8 @@ class ProjectionTest : public ::testing::Test {
 std::vector<double> RunFiveSeeds(ProjectionTest* t, const fs::path& dir, double km) {
   const fs::path s =
       t->Series("series.toml", "num_seeds = 5\nphase_length_km = " + std::to_string(km) + "\n");
-  const Outcome o = Tirewear("run '" + s.string() + "' -o '" + (dir / "out").string() + "'", 800);
+  const Outcome o =
+      Tirewear("run '" + s.string() + "' -o '" + (dir / "out").string() + "'", "", 800);
   EXPECT_EQ(o.status, 0) << o.output;
   std::vector<double> cv;
   if (o.status != 0) return cv;
