@@ -1035,6 +1035,14 @@ void AxleFields(A& a, X& x) {
       {{"force_demand", sim::AxleDrive::kForceDemand}, {"half_shaft", sim::AxleDrive::kHalfShaft}});
   a.Num("half_shaft_stiffness_nm_per_rad", x.half_shaft_stiffness, kOne, Check::kPositive);
   a.Num("half_shaft_damping_nm_s_per_rad", x.half_shaft_damping, kOne, Check::kNonNegative);
+  if constexpr (A::kReading) {
+    // The half-shaft drive integrates the axle's forward speed from its own mass.
+    if (x.drive == sim::AxleDrive::kHalfShaft && !(x.inertia_mass > 0)) {
+      a.Fail("inertia_mass_kg",
+             "expected a mass > 0 with drive = \"half_shaft\" (the axle's "
+             "speed follows from m dV/dt = F_x,L + F_x,R - drag)");
+    }
+  }
 }
 
 template <class A, class M>

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "tirewear/common/errors.h"
 #include "tirewear/common/units.h"
 #include "tirewear/io/scenario_file.h"
 #include "tirewear/sim/runner.h"
@@ -429,6 +430,24 @@ TEST(RearAxle, UnknownDriveIsRefused) {
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("key 'axle.drive': expected one of"));
+  }
+}
+
+// The half-shaft drive integrates the axle's speed from its mass: a zero mass is refused with
+// the file, the key's line and the key (it once reached the CLI without a line).
+TEST(RearAxle, HalfShaftDriveWithoutAMassIsRefused) {
+  std::string text = io::WriteScenario(Series());
+  const auto pos = text.find("inertia_mass_kg = ");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, text.find('\n', pos) - pos, "inertia_mass_kg = 0.0");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+  try {
+    io::ParseScenario(text, "axle.toml", "");
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("axle.toml:" + std::to_string(line) +
+                                               ": key 'axle.inertia_mass_kg': expected a mass > 0 "
+                                               "with drive = \"half_shaft\""));
   }
 }
 
