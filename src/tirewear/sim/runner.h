@@ -133,6 +133,17 @@ struct MultiAxleResult {
   std::vector<LateralWear> wheels;  ///< axle by axle, left then right
 };
 
+/// A road vehicle's own results (rig.type = "car"), filled by the rig's Finish.
+struct CarResult {
+  bool enabled = false;
+  double mass = 0.0;                ///< vehicle test mass [kg]
+  std::vector<double> static_load;  ///< static wheel load per wheel, rig order [N]
+  double speed_rms_error = 0.0;     ///< driver: RMS of V - V_target over the rolling steps [m/s]
+  double max_speed_error = 0.0;     ///< largest |V - V_target| [m/s]
+  double lateral_rms_error = 0.0;   ///< RMS lateral offset from the path [m]
+  double max_lateral_error = 0.0;   ///< largest |offset| [m]
+};
+
 struct RunResult {
   std::string scenario_name;
   std::string rig_type;  ///< the rig's type() ("drum", "rear_axle", ...)
@@ -149,6 +160,7 @@ struct RunResult {
   std::vector<double> timeseries;             ///< rows x columns, row-major
   ProjectionResult projection;                ///< summed over the tires
   MultiAxleResult multi_axle;                 ///< rig.type = "multi_axle" only
+  CarResult car;                              ///< rig.type = "car" only
   EndOfLife end_of_life;                      ///< where the tread reached its minimum depth
   /// What the run noticed (common/warnings.h; the codes are documented in docs/warnings.md),
   /// per (code, where), in order of first occurrence.

@@ -17,6 +17,7 @@
 
 #include "tirewear/common/trace.h"
 #include "tirewear/road/road_profile.h"
+#include "tirewear/road/route.h"
 #include "tirewear/thermal/thermal_model.h"
 #include "tirewear/tire/contact_patch.h"
 #include "tirewear/tire/friction.h"
@@ -205,6 +206,10 @@ struct PhaseConfig {
   double slip_ratio = kUnset;
   double camber = kUnset;
   double drive_torque = kUnset;  ///< flat track: torque on the wheel [N m] (NaN = from [rig])
+  /// Road vehicle (rig.type = "car"): the phase's route (speed target and path, road/route.h),
+  /// built at load time from a drive cycle, route CSV, GPS track or generator; shared because
+  /// sweeps copy scenarios. nullptr for the other rigs.
+  std::shared_ptr<const road::Route> route;
 };
 
 struct SimulationConfig {
