@@ -3,10 +3,11 @@
 set -euo pipefail
 packages=(git cmake ninja-build g++ clang-format libtomlplusplus-dev libcli11-dev libfmt-dev
   nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
-  python3-pandas clang libclang-rt-14-dev libnlopt-cxx-dev)
+  python3-pandas clang libclang-rt-14-dev libnlopt-cxx-dev libpugixml-dev)
 # python3-pandas: tests/check_csv_pandas.py reads every CSV the tool writes; clang and
 # libclang-rt-14-dev (libFuzzer, the sanitizer runtimes): the fuzz preset and test.sh's fuzz stage;
-# libnlopt-cxx-dev: the least-squares fit of tirewear fit-tire (jobs/tire_fit)
+# libnlopt-cxx-dev: the least-squares fits of tirewear fit-tire and calibrate (jobs/);
+# libpugixml-dev: GPX tracks (io/route_file)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
