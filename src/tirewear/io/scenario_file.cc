@@ -57,6 +57,8 @@ const char* RigName(RigType t) {
       return "rear_axle";
     case RigType::kMultiAxle:
       return "multi_axle";
+    case RigType::kCar:
+      return "car";
   }
   return "?";
 }

@@ -26,8 +26,10 @@
 #include "tirewear/tire/structure.h"
 #include "tirewear/tire/tir_parameters.h"
 #include "tirewear/tire/unitire.h"
+#include "tirewear/vehicle/driver.h"
 #include "tirewear/vehicle/drum_rig.h"
 #include "tirewear/vehicle/multi_axle.h"
+#include "tirewear/vehicle/passenger_car.h"
 #include "tirewear/vehicle/rear_axle.h"
 #include "tirewear/vehicle/vehicle_spec.h"
 #include "tirewear/wear/wear_law.h"
@@ -106,7 +108,7 @@ struct CornerConfig {
   double min_tread_depth = 1.6e-3;  ///< stop when the remaining depth falls below [m]
 };
 
-enum class RigType { kDrum, kFlatTrack, kRearAxle, kMultiAxle };
+enum class RigType { kDrum, kFlatTrack, kRearAxle, kMultiAxle, kCar };
 
 /// An n-axle steered vehicle with lateral, yaw and roll dynamics (docs/multi_axle.md): the
 /// vehicle from its file ([vehicle] file, io/vehicle_file.h), the model variant, per-axle toe
@@ -122,6 +124,15 @@ struct MultiAxleConfig {
   bool compare_linear = true;
   double initial_toe = kUnset;      ///< replaces every wheel's toe offset [rad] when set
   double target_distance = 5000e3;  ///< the sample traces' wear scaled to this [m]
+};
+
+/// A two-axle passenger car with its driver on the phases' routes (rig.type = "car",
+/// sim/rigs/car_rig.h; docs/passenger_car.md): the car (vehicle/passenger_car.h) and the driver
+/// (vehicle/driver.h). The four tires are [tire]'s.
+struct CarConfig {
+  std::string file;              ///< vehicle file (resolved path; provenance), "" = in code
+  vehicle::CarParams vehicle;    ///< the car, SI
+  vehicle::DriverParams driver;  ///< the driver, SI
 };
 
 enum class RoadType { kFlat, kIso8608, kCsv };
@@ -171,6 +182,7 @@ struct RigConfig {
   AxleConfig axle;
   RoadConfig road;
   MultiAxleConfig multi_axle;
+  CarConfig car;
   double load = 0.0;        ///< F_z [N], > 0
   double camber = 0.0;      ///< gamma [rad]
   double slip_angle = 0.0;  ///< alpha [rad] (flat track; drum: toe)

@@ -1,6 +1,7 @@
 #include "tirewear/sim/rigs/make_rig.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "tirewear/sim/rigs/axle_rig.h"
 #include "tirewear/sim/rigs/drum_rig.h"
@@ -43,6 +44,8 @@ std::unique_ptr<Rig> MakeRig(const Scenario& s) {
           s.corner.wheel_inertia);
     case RigType::kMultiAxle:
       break;
+    case RigType::kCar:
+      throw std::invalid_argument("rig type car: the car rig is not in this build yet");
   }
   return std::make_unique<VehicleRig>(s.rig.multi_axle, s.corner);
 }
