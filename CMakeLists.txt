@@ -85,6 +85,8 @@ foreach(pkg ${TIREWEAR_PACKAGES})
   target_link_libraries(tirewear_${pkg} PUBLIC ${deps} ${TIREWEAR_EXTERNAL_${pkg}} Eigen3::Eigen
     PRIVATE tirewear_warnings)
 endforeach()
+# The car's route files may name the external data directory ("data:cycles/...", io/scenario_file.cc).
+target_compile_definitions(tirewear_io PRIVATE TIREWEAR_DEFAULT_DATA_DIR="${TIREWEAR_DATA_DIR}")
 add_library(tirewear_core INTERFACE)
 target_link_libraries(tirewear_core INTERFACE tirewear_jobs)
 

@@ -14,15 +14,19 @@
 #include <stdexcept>
 #include <utility>
 
+#include "tirewear/common/data_dir.h"
 #include "tirewear/common/units.h"
 #include "tirewear/io/errors.h"
 #include "tirewear/io/road_file.h"
+#include "tirewear/io/route_file.h"
 #include "tirewear/io/tir_file.h"
 #include "tirewear/io/toml_text.h"
 #include "tirewear/io/trace.h"
 #include "tirewear/io/value_check.h"
 #include "tirewear/io/vehicle_file.h"
 #include "tirewear/road/iso8608.h"
+#include "tirewear/road/r117.h"
+#include "tirewear/road/route_build.h"
 #include "tirewear/sim/run_budget.h"
 
 namespace tirewear::io {
@@ -77,7 +81,11 @@ bool OneOf(std::string_view key, std::initializer_list<std::string_view> keys) {
 std::string UnusedReason(const Scenario& s, std::string_view section, std::string_view key) {
   const RigType rig = s.rig.type;
   const std::string by_rig = fmt::format("not used by rig.type = \"{}\"", RigName(rig));
-  const bool vehicle = rig == RigType::kRearAxle || rig == RigType::kMultiAxle;
+  const bool vehicle =
+      rig == RigType::kRearAxle || rig == RigType::kMultiAxle || rig == RigType::kCar;
+  if (section == "phase" && key.substr(0, 5) == "route" && rig != RigType::kCar) {
+    return by_rig + " (only the car drives a route)";
+  }
   if (section == "rig" || section == "phase") {
     if (section == "rig" &&
         OneOf(key, {"drum_diameter_mm", "equivalent_mass_kg", "driven_wheels", "road_load_n",
@@ -343,7 +351,7 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"wear.step_distance_km", "wear-step distance trigger [km] (0 = off)"},
       {"wear.min_tread_depth_mm",
        "end of life: the run stops when the remaining depth falls below [mm]"},
-      {"rig.type", "the rig: drum, flat track, rear axle on a road, or n-axle vehicle"},
+      {"rig.type", "the rig: drum, flat track, rear axle on a road, n-axle vehicle or car"},
       {"rig.drum_diameter_mm", "drum diameter [mm]"},
       {"rig.equivalent_mass_kg", "m_eq, vehicle mass the drum simulates [kg]"},
       {"rig.driven_wheels", "wheels sharing the drum's force demand [-]"},
@@ -398,6 +406,30 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"phase.duration_s", "[s]; 0 = the duration of the phase's inputs"},
       {"phase.profile", "a [profile.NAME] giving the speed"},
       {"phase.trace_file", "CSV with any of speed, load, slip_angle, slip_ratio, camber, steer"},
+      {"phase.route", "car: where the route comes from: cycle, nedc, route_csv, gps or r117"},
+      {"phase.route_file",
+       "car: drive cycle, route CSV, GPS CSV or GPX; data:PATH = data directory"},
+      {"phase.route_speed", "car, route_csv: the speed column is a limit or the profile"},
+      {"phase.route_speed_limit_kmh", "car, GPS track without times: the speed limit [km/h]"},
+      {"phase.route_max_acceleration_ms2", "car: largest planned acceleration [m/s^2]"},
+      {"phase.route_max_deceleration_ms2", "car: largest planned deceleration [m/s^2]"},
+      {"phase.route_max_lateral_ms2", "car: largest planned lateral acceleration [m/s^2]"},
+      {"phase.route_r117_section", "car, r117: all, urban, rural or motorway sections"},
+      {"phase.route_seed", "car, r117: seed of the route generator"},
+      {"phase.route_length_km", "car, r117: length of the whole generated route [km]"},
+      {"car.file", "car file (TOML, [car], io/vehicle_file.h)"},
+      {"driver.speed_gain_per_s", "speed-error gain k_p [1/s]"},
+      {"driver.speed_integral_gain_per_s2", "integral gain on the speed error k_i [1/s^2]"},
+      {"driver.speed_integral_limit_ms2", "anti-windup bound on the integral term [m/s^2]"},
+      {"driver.rolling_resistance_coefficient", "f_r the speed feed-forward assumes [-]"},
+      {"driver.stop_speed_kmh", "below this target and car speed the car is held [km/h]"},
+      {"driver.hold_torque_nm", "brake torque holding a stopped car [N m]"},
+      {"driver.lateral_frequency_rad_per_s", "natural frequency of the path-offset loop [rad/s]"},
+      {"driver.lateral_damping_ratio", "damping ratio of the path-offset loop [-]"},
+      {"driver.lateral_integral_gain_per_s", "integral gain of the offset loop [1/s]"},
+      {"driver.lateral_min_speed_kmh", "speed below which the offset gains are held [km/h]"},
+      {"driver.understeer_gradient_deg_per_ms2", "K_us of the steering feed-forward [deg/(m/s^2)]"},
+      {"driver.max_steer_deg", "largest road-wheel steer angle [deg]"},
       {"phase.distance_km", "flat track: run this distance at constant speed [km]"},
       {"phase.load_n", "F_z for this phase [N]"},
       {"phase.speed_kmh", "V for this phase [km/h]"},
@@ -954,7 +986,8 @@ void RigFields(A& a, R& r) {
          {{"drum", RigType::kDrum},
           {"flat_track", RigType::kFlatTrack},
           {"rear_axle", RigType::kRearAxle},
-          {"multi_axle", RigType::kMultiAxle}},
+          {"multi_axle", RigType::kMultiAxle},
+          {"car", RigType::kCar}},
          Need::kRequired);
   // Drum diameter in the file, radius inside.
   double diameter = 2.0 * r.drum.drum_radius;
@@ -970,7 +1003,8 @@ void RigFields(A& a, R& r) {
       {{"drum", vehicle::DrumImposedSpeed::kDrum}, {"wheel", vehicle::DrumImposedSpeed::kWheel}});
   // The axle's loads come from its suspension; the other rigs need a load.
   // The vehicles' loads come from their suspension; the rigs need a load.
-  const bool vehicle = r.type == RigType::kRearAxle || r.type == RigType::kMultiAxle;
+  const bool vehicle =
+      r.type == RigType::kRearAxle || r.type == RigType::kMultiAxle || r.type == RigType::kCar;
   if (A::kReading || !vehicle) {
     a.Num("load_n", r.load, kOne, Check::kPositive, vehicle ? Need::kOptional : Need::kRequired);
   }
@@ -1059,6 +1093,29 @@ void MultiAxleFields(A& a, M& m) {
   a.Num("target_distance_km", m.target_distance, kKm, Check::kPositive);
 }
 
+template <class A, class C>
+void CarFields(A& a, C& c) {
+  // The car itself is a data file (io/vehicle_file.h ParseCarFile), read at load time.
+  a.Str("file", c.file, Need::kRequired);
+}
+
+/// The driver (vehicle/driver.h); defaults there.
+template <class A, class D>
+void DriverFields(A& a, D& d) {
+  a.Num("speed_gain_per_s", d.speed_gain, kOne, Check::kNonNegative);
+  a.Num("speed_integral_gain_per_s2", d.speed_integral_gain, kOne, Check::kNonNegative);
+  a.Num("speed_integral_limit_ms2", d.speed_integral_limit, kOne, Check::kNonNegative);
+  a.Num("rolling_resistance_coefficient", d.rolling_resistance, kOne, Check::kNonNegative);
+  a.Num("stop_speed_kmh", d.stop_speed, kKmh, Check::kNonNegative);
+  a.Num("hold_torque_nm", d.hold_torque, kOne, Check::kNonNegative);
+  a.Num("lateral_frequency_rad_per_s", d.lateral_frequency, kOne, Check::kPositive);
+  a.Num("lateral_damping_ratio", d.lateral_damping, kOne, Check::kPositive);
+  a.Num("lateral_integral_gain_per_s", d.lateral_integral_gain, kOne, Check::kNonNegative);
+  a.Num("lateral_min_speed_kmh", d.lateral_min_speed, kKmh, Check::kPositive);
+  a.MaybeNum("understeer_gradient_deg_per_ms2", d.understeer_gradient, kDeg, Check::kAny);
+  a.Num("max_steer_deg", d.max_steer, kDeg, Check::kPositive);
+}
+
 /// UniTire lateral force (tire/unitire.h). Defaults: the crane ESTIMATE.
 template <class A, class U>
 void UniTireFields(A& a, U& u) {
@@ -1133,6 +1190,54 @@ void PhaseFields(A& a, P& p) {
   a.MaybeNum("slip_ratio", p.slip_ratio, kOne, Check::kSlipRatio);
   a.MaybeNum("camber_deg", p.camber, kDeg, Check::kCamber);
   a.MaybeNum("drive_torque_nm", p.drive_torque, kOne, Check::kAny);
+  // The car's route (docs/routes.md); written back only where the phase has one.
+  auto& rs = p.route_spec;
+  if (A::kReading || !rs.kind.empty()) {
+    a.Str("route", rs.kind);
+    if constexpr (A::kReading) {
+      if (!rs.kind.empty() && !OneOf(rs.kind, {"cycle", "nedc", "route_csv", "gps", "r117"})) {
+        a.Fail("route",
+               "expected one of \"cycle\", \"nedc\", \"route_csv\", \"gps\", "
+               "\"r117\", got \"" +
+                   rs.kind + "\"");
+      }
+    }
+    const bool file = OneOf(rs.kind, {"cycle", "route_csv", "gps"});
+    const bool planned = OneOf(rs.kind, {"route_csv", "gps"});
+    if (A::kReading || file) a.Str("route_file", rs.file);
+    if (A::kReading || rs.kind == "route_csv") a.Str("route_speed", rs.speed_mode);
+    if (A::kReading || rs.kind == "gps") {
+      a.MaybeNum("route_speed_limit_kmh", rs.speed_limit, kKmh, Check::kPositive);
+    }
+    if (A::kReading || planned) {
+      a.Num("route_max_acceleration_ms2", rs.max_acceleration, kOne, Check::kPositive);
+      a.Num("route_max_deceleration_ms2", rs.max_deceleration, kOne, Check::kPositive);
+      a.Num("route_max_lateral_ms2", rs.max_lateral, kOne, Check::kPositive);
+    }
+    if (A::kReading || rs.kind == "r117") {
+      a.Str("route_r117_section", rs.r117_section);
+      a.Int("route_seed", rs.seed, 0, std::numeric_limits<int>::max());
+      a.Num("route_length_km", rs.length, kKm, Check::kPositive);
+    }
+    if constexpr (A::kReading) {
+      if (file && rs.file.empty())
+        a.Fail("route_file", "route = \"" + rs.kind + "\" needs a route_file");
+      if (!file && !rs.file.empty()) {
+        a.Fail("route_file", rs.kind.empty() ? "a route_file needs route = \"cycle\", "
+                                               "\"route_csv\" or \"gps\""
+                                             : "route = \"" + rs.kind + "\" reads no file");
+      }
+      if (rs.speed_mode != "limit" && rs.speed_mode != "profile") {
+        a.Fail("route_speed", "expected \"limit\" or \"profile\", got \"" + rs.speed_mode + "\"");
+      }
+      if (!OneOf(rs.r117_section, {"all", "urban", "rural", "motorway"})) {
+        a.Fail("route_r117_section",
+               "expected one of \"all\", \"urban\", \"rural\", "
+               "\"motorway\", got \"" +
+                   rs.r117_section + "\"");
+      }
+    }
+  }
   if constexpr (A::kReading) {
     if (!std::isnan(p.drive_torque) && !std::isnan(p.slip_ratio)) {
       a.Fail("drive_torque_nm",
@@ -1181,6 +1286,19 @@ std::string ResolvePath(const std::string& base_dir, const std::string& p) {
   std::filesystem::path path(p);
   if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+/// The data-directory prefix of a route file: "data:cycles/wltc_class3b.csv" names a file in the
+/// external data directory (common/data_dir.h: $TIREWEAR_DATA_DIR, else the build's default),
+/// whose files come from other projects and are never copied into the repository.
+constexpr std::string_view kDataPrefix = "data:";
+
+std::string ResolveDataPath(const std::string& base_dir, const std::string& p) {
+  if (p.rfind(kDataPrefix, 0) == 0) {
+    const std::string dir = common::DataDir(TIREWEAR_DEFAULT_DATA_DIR);
+    return (std::filesystem::path(dir) / p.substr(kDataPrefix.size())).lexically_normal().string();
+  }
+  return ResolvePath(base_dir, p);
 }
 
 void ReadProfiles(Reader& r, const toml::table& root, Scenario& s) {
@@ -1268,6 +1386,17 @@ void ReadPhases(Reader& r, const toml::table& root, Scenario& s) {
       throw InputError(r.file(), line, key,
                        "give either 'profile' or 'trace_file' for a phase, not both");
     }
+    const bool car = s.rig.type == RigType::kCar;
+    if (car && !p.rest && p.route_spec.kind.empty()) {
+      throw InputError(r.file(), line, key + ".route",
+                       "a rolling phase of the car needs a route (\"cycle\", \"nedc\", "
+                       "\"route_csv\", \"gps\" or \"r117\"; docs/routes.md)");
+    }
+    if (car && (!p.profile.empty() || !p.trace_file.empty())) {
+      throw InputError(r.file(), line, key + (p.profile.empty() ? ".trace_file" : ".profile"),
+                       "the car takes its speed from the phase's route, not a profile or trace");
+    }
+    p.route_spec.file = ResolveDataPath(s.base_dir, p.route_spec.file);
     if (!p.profile.empty()) {
       bool found = false;
       for (const auto& pr : s.profiles) found = found || pr.name == p.profile;
@@ -1281,7 +1410,7 @@ void ReadPhases(Reader& r, const toml::table& root, Scenario& s) {
                        "a rest phase needs a positive duration_s");
     }
     if (!p.rest && p.profile.empty() && p.trace_file.empty() && p.duration <= 0 &&
-        p.distance <= 0) {
+        p.distance <= 0 && p.route_spec.kind.empty()) {
       throw InputError(r.file(), line, key,
                        "a rolling phase needs a profile, a trace_file, a duration_s or a "
                        "distance_km");
@@ -1447,6 +1576,75 @@ void CheckRunBudget(const toml::table& root, const Scenario& s) {
   }
 }
 
+/// The route of phase i of a car scenario (docs/routes.md) from its route keys.
+road::Route BuildRoute(const Scenario& s, const PhaseConfig& p, std::size_t i) {
+  const auto& rs = p.route_spec;
+  const std::string key = fmt::format("phase[{}].route", i);
+  road::DrivingLimits limits;
+  limits.max_acceleration = rs.max_acceleration;
+  limits.max_deceleration = rs.max_deceleration;
+  limits.max_lateral = rs.max_lateral;
+  road::Route route;
+  try {
+    if (rs.kind == "cycle") {
+      route = ReadDriveCycleCsv(rs.file, key + "_file", p.name);
+    } else if (rs.kind == "nedc") {
+      route = road::NedcRoute();
+    } else if (rs.kind == "route_csv") {
+      route = ReadRouteCsvAsRoute(
+          rs.file, rs.speed_mode == "profile" ? road::SpeedMode::kProfile : road::SpeedMode::kLimit,
+          limits, key + "_file", p.name);
+    } else if (rs.kind == "gps") {
+      const bool gpx = std::filesystem::path(rs.file).extension() == ".gpx";
+      const std::vector<road::GpsSample> samples =
+          gpx ? ReadGpx(rs.file, key + "_file") : ReadGpsCsv(rs.file, key + "_file");
+      const bool timed = !samples.empty() && samples.front().time_s.has_value();
+      if (!timed && std::isnan(rs.speed_limit)) {
+        throw InputError(s.source, 0, fmt::format("phase[{}].route_speed_limit_kmh", i),
+                         "the GPS track " + rs.file +
+                             " has no times: give route_speed_limit_kmh (the speed is then "
+                             "planned under it)");
+      }
+      road::DistanceProfile limit;
+      if (!timed) {
+        limit.distance = {0.0, 1e9};
+        limit.speed = {rs.speed_limit, rs.speed_limit};
+        limit.curvature = {0.0, 0.0};
+        limit.grade = {0.0, 0.0};
+      }
+      route = road::RouteFromGps(p.name, samples, {}, timed ? nullptr : &limit,
+                                 road::SpeedMode::kLimit, limits, rs.file);
+    } else if (rs.kind == "r117") {
+      // The section sequence: 30 % urban-like, 30 % rural-like, 40 % motorway-like by distance
+      // (UN R117 Annex 10: motorway-like more than 35 %, urban-like more than 25 %).
+      road::R117Options o;
+      o.seed = static_cast<std::uint64_t>(rs.seed);
+      using K = road::R117SectionKind;
+      o.kinds = {K::kUrban, K::kRural, K::kMotorway, K::kRural, K::kUrban, K::kMotorway};
+      o.lengths_m.clear();
+      for (double share : {0.15, 0.15, 0.20, 0.15, 0.15, 0.20})
+        o.lengths_m.push_back(share * rs.length);
+      const road::R117Route r117 = road::GenerateR117Route(o);
+      if (rs.r117_section == "all") {
+        route = r117.whole;
+      } else {
+        std::vector<road::Route> parts;
+        for (const auto& sec : r117.sections) {
+          if (rs.r117_section == road::R117SectionKindName(sec.kind)) parts.push_back(sec.route);
+        }
+        route = road::JoinRoutes(parts);
+      }
+      route.name = p.name;
+      route.source = fmt::format("UN R117 Annex 10 route generator, seed {}, {} km, {}", rs.seed,
+                                 rs.length / 1e3, rs.r117_section);
+    }
+    route.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.source, 0, key, e.what());
+  }
+  return route;
+}
+
 /// Reads every file the scenario names, once, into the scenario (the simulation opens none).
 void LoadFiles(Scenario& s) {
   for (auto& p : s.phases) {
@@ -1471,6 +1669,20 @@ void LoadFiles(Scenario& s) {
     s.rig.multi_axle.vehicle = v.params;
     s.rig.multi_axle.steering_ratio = v.steering_ratio;
   }
+  if (s.rig.type == RigType::kCar) {
+    const std::string car_key = s.rig.car.file.empty() ? "car" : "car.file";
+    s.rig.car.vehicle = ReadCarFile(s.rig.car.file, car_key);
+    try {
+      s.rig.car.driver.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.source, 0, "driver", e.what());
+    }
+    for (std::size_t i = 0; i < s.phases.size(); ++i) {
+      PhaseConfig& p = s.phases[i];
+      if (p.rest || p.route_spec.kind.empty()) continue;
+      p.route = std::make_shared<const road::Route>(BuildRoute(s, p, i));
+    }
+  }
   if (s.rig.road.type == RoadType::kCsv) {
     s.rig.road.measured =
         std::make_shared<const road::RoadProfile>(ReadRoadCsv(s.rig.road.file, "road.file"));
@@ -1491,11 +1703,14 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   Reader r(source);
   r.KeepNotes(text, &s.notes);
 
-  static const std::set<std::string> known = {
-      "scenario",   "tire",    "unitire", "contact_patch", "friction", "rubber",     "thermal",
-      "wear",       "rig",     "axle",    "vehicle",       "road",     "simulation", "output",
-      "projection", "profile", "phase",   "sweep"};  // [sweep] is read by
-                                                     // io/sweep_file.h
+  static const std::set<std::string> known = {"scenario",      "tire",     "unitire",
+                                              "contact_patch", "friction", "rubber",
+                                              "thermal",       "wear",     "rig",
+                                              "axle",          "vehicle",  "road",
+                                              "simulation",    "output",   "projection",
+                                              "profile",       "phase",    "sweep",
+                                              "car",           "driver"};  // [sweep] is read by
+                                                                           // io/sweep_file.h
   for (const auto& [k, v] : root) {
     if (!known.count(std::string(k.str()))) {
       throw InputError(source, LineOf(v), std::string(k.str()),
@@ -1522,6 +1737,15 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
     throw InputError(source, LineOf(*root.get("vehicle")), "vehicle",
                      "a [vehicle] section needs rig.type = \"multi_axle\"");
   }
+  const bool car = s.rig.type == RigType::kCar;
+  ReadSection(r, root, "car", car, [&] { CarFields(r, s.rig.car); });
+  ReadSection(r, root, "driver", false, [&] { DriverFields(r, s.rig.car.driver); });
+  for (const char* section : {"car", "driver"}) {
+    if (!car && root.contains(section)) {
+      throw InputError(source, LineOf(*root.get(section)), section,
+                       fmt::format("a [{}] section needs rig.type = \"car\"", section));
+    }
+  }
   const bool axle = s.rig.type == RigType::kRearAxle;
   ReadSection(r, root, "axle", axle, [&] { AxleFields(r, s.rig.axle); });
   ReadSection(r, root, "road", false, [&] { RoadFields(r, s.rig.road); });
@@ -1540,6 +1764,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   s.corner.tir_file = ResolvePath(base_dir, s.corner.tir_file);
   s.rig.road.file = ResolvePath(base_dir, s.rig.road.file);
   s.rig.multi_axle.file = ResolvePath(base_dir, s.rig.multi_axle.file);
+  s.rig.car.file = ResolvePath(base_dir, s.rig.car.file);
   if (s.output.directory.empty()) s.output.directory = "results/" + s.name;
   RefuseUnusedKeys(root, s);
   CheckDepths(root, s);
@@ -1591,6 +1816,12 @@ std::string WriteScenario(const Scenario& s_in) {
   if (s.rig.type == RigType::kMultiAxle) {
     w.Enter("vehicle");
     MultiAxleFields(w, s.rig.multi_axle);
+  }
+  if (s.rig.type == RigType::kCar) {
+    w.Enter("car");
+    CarFields(w, s.rig.car);
+    w.Enter("driver");
+    DriverFields(w, s.rig.car.driver);
   }
   if (s.rig.type == RigType::kRearAxle) {  // only the rear axle runs on a road
     w.Enter("road");

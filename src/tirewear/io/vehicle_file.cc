@@ -781,4 +781,94 @@ VehicleSpec ReadVehicleFile(const std::string& path, const std::string& key) {
   return ParseVehicle(ReadText(path, key), path);
 }
 
+vehicle::CarParams ParseCarFile(std::string_view text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    throw InputError(source, 0, "", "empty car file: expected a [car] table");
+  }
+  const toml::table root = ParseToml(text, source);
+  for (const auto& [key, node] : root) {
+    const std::string_view k = key.str();
+    if (k == "car") continue;
+    const bool section = node.is_table() || node.is_array_of_tables();
+    throw InputError(source, LineOf(node), std::string(k),
+                     section ? "unknown section (a car file has one section, [car])"
+                             : "unknown key (keys belong in [car])");
+  }
+  const toml::node* car_node = root.get("car");
+  if (car_node == nullptr) throw InputError(source, 0, "car", "missing required section [car]");
+  const toml::table* t = car_node->as_table();
+  if (t == nullptr) {
+    throw InputError(source, LineOf(*car_node), "car",
+                     fmt::format("expected a section [car], got a {}", TypeName(*car_node)));
+  }
+  TableReader r(source, *t, "car");
+  vehicle::CarParams c;
+  const Need req = Need::kRequired;
+  c.name = r.MaybeString("name").value_or(std::filesystem::path(source).stem().string());
+  c.source = source;
+  c.mass = r.Number("mass_kg", kOne, Check::kPositive, req);
+  c.yaw_inertia = r.Number("yaw_inertia_kg_m2", kOne, Check::kPositive, req);
+  c.roll_inertia = r.Number("roll_inertia_kg_m2", kOne, Check::kPositive, req);
+  c.pitch_inertia = r.Number("pitch_inertia_kg_m2", kOne, Check::kPositive, req);
+  c.cg_height = r.Number("cg_height_mm", kMm, Check::kPositive, req);
+  c.wheelbase = r.Number("wheelbase_mm", kMm, Check::kPositive, req);
+  c.cg_to_front = r.Number("cg_to_front_mm", kMm, Check::kPositive, req);
+  c.front_track = r.Number("front_track_mm", kMm, Check::kPositive, req);
+  c.rear_track = r.Number("rear_track_mm", kMm, Check::kPositive, req);
+  c.front_roll_stiffness =
+      r.Number("front_roll_stiffness_n_m_per_rad", kOne, Check::kPositive, req);
+  c.rear_roll_stiffness = r.Number("rear_roll_stiffness_n_m_per_rad", kOne, Check::kPositive, req);
+  c.front_roll_damping =
+      r.Number("front_roll_damping_n_m_s_per_rad", kOne, Check::kNonNegative, req);
+  c.rear_roll_damping = r.Number("rear_roll_damping_n_m_s_per_rad", kOne, Check::kNonNegative, req);
+  c.front_roll_center_height =
+      r.Number("front_roll_center_height_mm", kMm, Check::kNonNegative, req);
+  c.rear_roll_center_height = r.Number("rear_roll_center_height_mm", kMm, Check::kNonNegative, req);
+  c.pitch_stiffness = r.Number("pitch_stiffness_n_m_per_rad", kOne, Check::kPositive, req);
+  c.pitch_damping = r.Number("pitch_damping_n_m_s_per_rad", kOne, Check::kNonNegative, req);
+  c.front_unsprung_mass = r.Number("front_unsprung_mass_kg", kOne, Check::kNonNegative, req);
+  c.rear_unsprung_mass = r.Number("rear_unsprung_mass_kg", kOne, Check::kNonNegative, req);
+  c.unsprung_cg_height = r.Number("unsprung_cg_height_mm", kMm, Check::kNonNegative, req);
+  c.drive = r.Enum<vehicle::DriveLayout>("drive",
+                                         {{"front", vehicle::DriveLayout::kFront},
+                                          {"rear", vehicle::DriveLayout::kRear},
+                                          {"all", vehicle::DriveLayout::kAll}},
+                                         vehicle::DriveLayout::kFront, req);
+  if (c.drive == vehicle::DriveLayout::kAll) {
+    c.front_drive_share = r.Number("front_drive_share", kOne, Check::kFraction, req);
+  } else if (r.Has("front_drive_share")) {
+    r.Fail("front_drive_share", "only drive = \"all\" splits the drive torque between the axles");
+  }
+  c.brake_front_share = r.Number("brake_front_share", kOne, Check::kFraction, req);
+  c.drag_area = r.Number("drag_area_m2", kOne, Check::kNonNegative, req);
+  c.air_density = r.Number("air_density_kg_m3", kOne, Check::kPositive, Need::kOptional, 1.2);
+  c.max_drive_power = r.Number("max_drive_power_kw", Unit{1e3, 1.0}, Check::kPositive, req);
+  c.max_drive_torque = r.Number("max_drive_torque_nm", kOne, Check::kPositive, req);
+  c.max_brake_torque = r.Number("max_brake_torque_nm", kOne, Check::kPositive, req);
+  c.front_toe = r.Number("front_toe_deg", kDeg, Check::kAny, Need::kOptional, 0.0);
+  c.rear_toe = r.Number("rear_toe_deg", kDeg, Check::kAny, Need::kOptional, 0.0);
+  c.front_camber = r.Number("front_camber_deg", kDeg, Check::kCamber, Need::kOptional, 0.0);
+  c.rear_camber = r.Number("rear_camber_deg", kDeg, Check::kCamber, Need::kOptional, 0.0);
+  c.steering_ratio = r.Number("steering_ratio", kOne, Check::kPositive, Need::kOptional, 15.0);
+  r.Leave();
+  if (!(c.cg_to_front < c.wheelbase)) {
+    r.Fail("cg_to_front_mm",
+           fmt::format("expected a distance below wheelbase_mm = {} mm, got {} mm",
+                       c.wheelbase * 1e3, c.cg_to_front * 1e3));
+  }
+  try {
+    c.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source, r.Line(), "car",
+                     fmt::format("car model check: {} (SI units)", e.what()));
+  }
+  return c;
+}
+
+vehicle::CarParams ReadCarFile(const std::string& path, const std::string& key) {
+  static constexpr InputFileKind kCar{"a car file (TOML)", "cannot open car file",
+                                      kTomlFileLimitBytes};
+  return ParseCarFile(ReadInputFile(path, key, kCar), path);
+}
+
 }  // namespace tirewear::io

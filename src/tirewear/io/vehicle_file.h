@@ -68,6 +68,7 @@
 #include <string>
 #include <string_view>
 
+#include "tirewear/vehicle/passenger_car.h"
 #include "tirewear/vehicle/vehicle_spec.h"
 
 namespace tirewear::io {
@@ -82,5 +83,14 @@ vehicle::VehicleSpec ParseVehicle(std::string_view text, const std::string& sour
 /// ("vehicle.file"), "" when none. Throws InputError "<path>: cannot open vehicle file" when
 /// there is no such file, and ReadInputFile's errors otherwise.
 vehicle::VehicleSpec ReadVehicleFile(const std::string& path, const std::string& key = "");
+
+/// A two-axle passenger car (vehicle/passenger_car.h) from a car file: one [car] table with the
+/// unit in every key (docs/passenger_car.md lists them; scenarios/vehicles/c_segment_car.toml is
+/// the reference). Unknown keys and sections, missing required keys and values out of range are
+/// InputErrors naming the file, the line and the key ("car.mass_kg"); the result has passed
+/// CarParams::Validate().
+vehicle::CarParams ParseCarFile(std::string_view text, const std::string& source);
+/// ParseCarFile of the file at `path`, read by io::ReadInputFile; `key` names the scenario key.
+vehicle::CarParams ReadCarFile(const std::string& path, const std::string& key = "");
 
 }  // namespace tirewear::io

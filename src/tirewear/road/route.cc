@@ -47,6 +47,44 @@ double InterpolateHeld(const std::vector<double>& x, const std::vector<double>& 
   return y[i] + w * (y[i + 1] - y[i]);
 }
 
+Route JoinRoutes(const std::vector<Route>& parts) {
+  if (parts.empty()) throw std::invalid_argument("JoinRoutes: no routes to join");
+  Route out;
+  out.name = parts.front().name;
+  out.source = parts.front().source;
+  double t0 = 0.0, s0 = 0.0;
+  for (const Route& r : parts) {
+    // A part's first sample coincides with the previous part's last: skip it (times and
+    // distances stay strictly increasing).
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      if (i == 0 && !out.time.empty()) continue;
+      out.time.push_back(t0 + r.time[i]);
+      out.speed.push_back(r.speed[i]);
+    }
+    const double length =
+        std::max(r.distance.empty() ? 0.0 : r.distance.back(), r.TargetDistanceAt(r.Duration()));
+    if (r.distance.empty()) {
+      // A straight level part: two samples so that the path holds zero over it.
+      for (double d : {0.0, length}) {
+        if (!out.distance.empty() && s0 + d <= out.distance.back()) continue;
+        out.distance.push_back(s0 + d);
+        out.curvature.push_back(0.0);
+        out.grade.push_back(0.0);
+      }
+    } else {
+      for (std::size_t i = 0; i < r.distance.size(); ++i) {
+        if (!out.distance.empty() && s0 + r.distance[i] <= out.distance.back()) continue;
+        out.distance.push_back(s0 + r.distance[i]);
+        out.curvature.push_back(r.curvature[i]);
+        out.grade.push_back(r.grade[i]);
+      }
+    }
+    t0 = out.time.back();
+    s0 += length;
+  }
+  return out;
+}
+
 double Route::SpeedAt(double t) const { return InterpolateHeld(time, speed, t); }
 
 double Route::AccelerationAt(double t) const {

@@ -48,6 +48,11 @@ struct Route {
   void Validate() const;
 };
 
+/// The routes one after the other: times and distances of each part offset by the end of the
+/// one before (the parts should end and start at the same speed, e.g. at rest). The name and
+/// source are the first part's. Throws std::invalid_argument for no parts.
+Route JoinRoutes(const std::vector<Route>& parts);
+
 /// Piecewise-linear interpolation of y(x) at q, x strictly increasing, held beyond the ends
 /// (0 for empty vectors).
 double InterpolateHeld(const std::vector<double>& x, const std::vector<double>& y, double q);

@@ -218,6 +218,20 @@ struct PhaseConfig {
   double slip_ratio = kUnset;
   double camber = kUnset;
   double drive_torque = kUnset;  ///< flat track: torque on the wheel [N m] (NaN = from [rig])
+  /// Road vehicle (rig.type = "car"): where the phase's route comes from (the [[phase]] route
+  /// keys, docs/routes.md), kept to write the scenario back.
+  struct RouteSpec {
+    std::string kind;                  ///< "" (none), "cycle", "nedc", "route_csv", "gps", "r117"
+    std::string file;                  ///< cycle / route CSV / GPS CSV or GPX (resolved path)
+    std::string speed_mode = "limit";  ///< route CSV speed column: "limit" or "profile"
+    double speed_limit = kUnset;       ///< GPS without times: constant speed limit [m/s]
+    double max_acceleration = 1.5;     ///< planned speed (limit mode) [m/s^2]
+    double max_deceleration = 2.0;     ///< [m/s^2]
+    double max_lateral = 2.5;          ///< [m/s^2]
+    std::string r117_section = "all";  ///< "all", "urban", "rural", "motorway"
+    int seed = 1;                      ///< R117 generator seed
+    double length = 60e3;              ///< R117 route length [m]
+  } route_spec;
   /// Road vehicle (rig.type = "car"): the phase's route (speed target and path, road/route.h),
   /// built at load time from a drive cycle, route CSV, GPS track or generator; shared because
   /// sweeps copy scenarios. nullptr for the other rigs.
