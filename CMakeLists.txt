@@ -24,6 +24,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+# pugixml (libpugixml-dev): GPX 1.1 tracks in io/route_file.
+find_package(pugixml REQUIRED)
 # NLopt from Debian's libnlopt-cxx-dev (least squares in tirewear fit-tire); its config sits in
 # cmake/nlopt_cxx beside the C library's cmake/nlopt, so point at it first.
 find_package(NLopt REQUIRED CONFIG
@@ -65,7 +67,8 @@ set(TIREWEAR_DEPS_sim vehicle road tire thermal wear common)
 set(TIREWEAR_DEPS_io sim)
 set(TIREWEAR_DEPS_jobs io)
 set(TIREWEAR_EXTERNAL_common fmt::fmt)
-set(TIREWEAR_EXTERNAL_io tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+set(TIREWEAR_EXTERNAL_io tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt
+  pugixml::pugixml)
 set(TIREWEAR_EXTERNAL_jobs TBB::tbb nlohmann_json::nlohmann_json ${TIREWEAR_NLOPT})
 foreach(pkg ${TIREWEAR_PACKAGES})
   set(inc ${CMAKE_BINARY_DIR}/include/${pkg})
