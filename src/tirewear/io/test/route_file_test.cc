@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tirewear/common/data_dir.h"
 #include "tirewear/common/units.h"
 #include "tirewear/io/errors.h"
 
@@ -70,6 +71,19 @@ TEST(DriveCycleCsvTest, HostileFilesNameFileLineAndColumn) {
             "curvature_1pm (optional)");
   EXPECT_EQ(ErrorOf([] { ParseDriveCycleCsv("time_s,speed_kmh,time_s\n", "c.csv"); }),
             "c.csv:1: column 3 of the header: column 'time_s' given twice");
+}
+
+TEST(DriveCycleCsvTest, ComposedNedcMatchesTheDataDirectoryFile) {
+  // The composed NEDC (road::NedcRoute, UN R83 breakpoints) against the data directory's
+  // nedc.csv (1 Hz, the same R83 table, written to 6 decimals): equal at every second.
+  const std::string path = common::DataFile("cycles/nedc.csv", TIREWEAR_DEFAULT_DATA_DIR);
+  if (path.empty()) GTEST_SKIP() << "cycles/nedc.csv not in the data directory";
+  const road::Route file = ReadDriveCycleCsv(path, "", "nedc");
+  const road::Route composed = road::NedcRoute();
+  EXPECT_DOUBLE_EQ(file.Duration(), composed.Duration());
+  for (double t : file.time) {
+    EXPECT_NEAR(file.SpeedAt(t), composed.SpeedAt(t), 1e-6 * common::kKmhToMs) << t;
+  }
 }
 
 TEST(DriveCycleCsvTest, MissingFileNamesTheScenarioKey) {
