@@ -73,6 +73,8 @@ PhaseInputs BuildPhaseInputs(const Scenario& s, const PhaseConfig& p, bool needs
                                "distance_km needs a constant positive speed_kmh (phase or rig)");
     }
     in.duration = p.distance / in.c_speed;
+  } else if (p.route) {
+    in.duration = p.route->Duration();  // a car phase lasts its route's speed trace
   } else if (!in.trace.empty()) {
     in.duration = in.trace.end_time();
   }
@@ -81,6 +83,8 @@ PhaseInputs BuildPhaseInputs(const Scenario& s, const PhaseConfig& p, bool needs
                              fmt::format("the phase lasts {} s but its input ends at {} s",
                                          in.duration, in.trace.end_time()));
   }
+  // A car phase takes its speed target from its route (sim/rigs/car_rig.h).
+  if (p.route) return in;
   if (in.speed < 0 && needs_speed_input) {
     throw common::InputError(
         s.source, 0, key,

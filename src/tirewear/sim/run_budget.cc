@@ -16,6 +16,7 @@ double Or(double phase_value, double rig_value) {
 /// The duration [s] of rolling phase p, as sim/phase_inputs.cc derives it (0 when unknown).
 double RollingDuration(const Scenario& s, const PhaseConfig& p) {
   if (p.duration > 0) return p.duration;
+  if (p.route) return p.route->Duration();
   if (p.distance > 0) {
     const double v = Or(p.speed, s.rig.speed);
     return v > 0 ? p.distance / v : 0.0;
@@ -57,6 +58,9 @@ RunBudget EstimateRunBudget(const Scenario& s) {
     const double axles = static_cast<double>(s.rig.multi_axle.vehicle.axles.size());
     b.wheels = 2.0 * axles;        // the linear comparison keeps whole-patch tallies only
     channels = 5.0 + 8.0 * axles;  // vehicle_rig.cc: 5 + 4 per wheel
+  } else if (s.rig.type == RigType::kCar) {
+    b.wheels = 4.0;
+    channels = 15.0 + 4.0 * 10.0;  // car_rig.cc: 15 + 10 per wheel
   }
 
   // Patch outputs exist only for the brush model; the tread map for every model.

@@ -1,9 +1,9 @@
 #include "tirewear/sim/rigs/make_rig.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "tirewear/sim/rigs/axle_rig.h"
+#include "tirewear/sim/rigs/car_rig.h"
 #include "tirewear/sim/rigs/drum_rig.h"
 #include "tirewear/sim/rigs/flat_track_rig.h"
 #include "tirewear/sim/rigs/vehicle_rig.h"
@@ -45,7 +45,7 @@ std::unique_ptr<Rig> MakeRig(const Scenario& s) {
     case RigType::kMultiAxle:
       break;
     case RigType::kCar:
-      throw std::invalid_argument("rig type car: the car rig is not in this build yet");
+      return std::make_unique<CarRig>(s.rig.car, s.corner, s.simulation);
   }
   return std::make_unique<VehicleRig>(s.rig.multi_axle, s.corner);
 }
