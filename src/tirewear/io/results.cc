@@ -10,6 +10,7 @@
 
 #include "tirewear/common/units.h"
 #include "tirewear/io/output_file.h"
+#include "tirewear/sim/abrasion.h"
 #include "tirewear/sim/figures.h"
 
 namespace tirewear::io {
@@ -38,6 +39,40 @@ nlohmann::ordered_json PhaseJson(const PhaseSummary& p) {
   nlohmann::ordered_json j;
   j["name"] = p.name;
   PutFields(j, sim::PhaseFields(p));
+  return j;
+}
+
+/// The abrasion figures (sim/abrasion.h): the vehicle's with the EMEP Tier 2 factor, then
+/// each tire's with its lateral (per strip) and circumferential (per sector) worn depth.
+nlohmann::ordered_json AbrasionJson(const RunResult& r) {
+  const sim::VehicleAbrasion a = sim::AbrasionOf(r);
+  nlohmann::ordered_json j;
+  j["definition"] =
+      "over the reported phases; mg_per_km_per_t as UN R117 Annex 10: a tyre's mass loss per km "
+      "over its test load (static wheel load / g) in tonnes, the vehicle's mg/km over its test "
+      "mass in tonnes; depth and life over the distance the tread was worn by (life: linear, "
+      "deepest strip to the minimum tread depth); airborne = airborne_fraction x mg/km, PMx its "
+      "EMEP/EEA Tier 2 size fractions; emep_*: the Tier 2 factor per vehicle at the mean speed";
+  const wear::EmissionParams& e = r.abrasion_setup.emissions;
+  j["airborne_fraction"] = e.airborne_fraction;
+  j["emep_vehicle"] = std::string(wear::EmepVehicleName(e.vehicle));
+  nlohmann::ordered_json all;
+  PutFields(all, sim::VehicleAbrasionFields(a));
+  j["vehicle"] = all;
+  nlohmann::ordered_json tires = nlohmann::ordered_json::array();
+  for (const sim::AbrasionFigures& t : a.tires) {
+    nlohmann::ordered_json x;
+    x["name"] = t.name;
+    PutFields(x, sim::TireAbrasionFields(t));
+    nlohmann::ordered_json strips = nlohmann::ordered_json::array();
+    for (double d : t.strip_depth) strips.push_back(d * 1e3);
+    x["strip_worn_depth_mm"] = strips;
+    nlohmann::ordered_json sectors = nlohmann::ordered_json::array();
+    for (double d : t.sector_depth) sectors.push_back(d * 1e3);
+    x["sector_worn_depth_mm"] = sectors;
+    tires.push_back(x);
+  }
+  j["tires"] = tires;
   return j;
 }
 
@@ -153,6 +188,7 @@ std::string SummaryJson(const RunResult& r) {
     root["all_tires"] = all;
   }
   if (r.multi_axle.enabled) root["lateral_wear"] = MultiAxleJson(r.multi_axle);
+  root["abrasion"] = AbrasionJson(r);
   {
     // Always present: reached = false when the tread lasted the run (sim/runner.h EndOfLife).
     const sim::EndOfLife& e = r.end_of_life;

@@ -29,9 +29,9 @@
 // Figures (the names of sim/sweep.h and summary.json): "<P>.<field>" for P = "total" or a
 // reported phase name, field one of kSweepPhaseFigures; "projection.<field>" for the fields
 // of kSweepProjectionFigures when the scenario has a [projection] section; "lateral_wear.<f>"
-// for the n-axle vehicle. On every rig "WHEEL.<P>.<field>" names one wheel's figure
-// (sim/figures.h); the wheel names are not checked here (a figure that no case reports leaves
-// the sweep without a best case).
+// for the n-axle vehicle; "abrasion.<field>" for kSweepAbrasionFigures. On every rig
+// "WHEEL.<P>.<field>" names one wheel's figure (sim/figures.h); the wheel names are not checked
+// here (a figure that no case reports leaves the sweep without a best case).
 
 #include <array>
 #include <string>
@@ -71,6 +71,31 @@ inline constexpr std::array<std::string_view, 6> kSweepProjectionFigures = {
 /// phase_length_km; sim/figures.h): the spread over the road seeds.
 inline constexpr std::array<std::string_view, 4> kSweepProjectionSpreadFigures = {
     "num_seeds", "phase_distance_km", "mass_loss_sd_g", "mass_loss_cv"};
+
+/// Abrasion figures (sim/abrasion.h): "abrasion.FIELD" for the vehicle, "WHEEL.abrasion.FIELD"
+/// per tire. test_load_t, test_mass_t and mg_per_km_per_t only where the loads are known,
+/// projected_life_km only where the tread wore, mean_speed_kmh and emep_* the vehicle's only.
+inline constexpr std::array<std::string_view, 20> kSweepAbrasionFigures = {
+    "mass_loss_g",
+    "distance_km",
+    "mg_per_km",
+    "test_load_t",
+    "test_mass_t",
+    "mg_per_km_per_t",
+    "depth_loss_mm_per_10000km",
+    "projected_life_km",
+    "airborne_mg_per_km",
+    "pm10_mg_per_km",
+    "pm2_5_mg_per_km",
+    "pm1_mg_per_km",
+    "pm0_1_mg_per_km",
+    "mean_speed_kmh",
+    "emep_speed_correction",
+    "emep_tsp_mg_per_km",
+    "emep_pm10_mg_per_km",
+    "emep_pm2_5_mg_per_km",
+    "emep_pm1_mg_per_km",
+    "emep_pm0_1_mg_per_km"};
 
 struct SweepCase {
   int index = 0;  ///< 0-based case number

@@ -1,6 +1,7 @@
 #include "tirewear/sim/figures.h"
 
 #include "tirewear/common/units.h"
+#include "tirewear/sim/abrasion.h"
 
 namespace tirewear::sim {
 
@@ -74,6 +75,11 @@ std::vector<std::pair<std::string, double>> Figures(const RunResult& r) {
     }
     out.emplace_back("lateral_wear.total_mass_g", total * m.scale * 1e3);
   }
+  // Abrasion and particle figures (sim/abrasion.h): "abrasion.FIELD" for the vehicle (with
+  // the EMEP Tier 2 factor of the trip), "WHEEL.abrasion.FIELD" per tire.
+  const VehicleAbrasion a = AbrasionOf(r);
+  Add(&out, "abrasion", VehicleAbrasionFields(a));
+  for (const AbrasionFigures& t : a.tires) Add(&out, t.name + ".abrasion", TireAbrasionFields(t));
   return out;
 }
 

@@ -206,6 +206,12 @@ class Loop {
     r.rig_type = std::string(rig_.type());
     r.tire_name = s_.corner.tire_name;
     r.tire_model = std::string(corners_[0].model().name());
+    r.abrasion_setup.emissions = s_.emissions;
+    r.abrasion_setup.new_tread_depth = s_.corner.structure.tread_depth;
+    r.abrasion_setup.min_tread_depth = s_.corner.min_tread_depth;
+    if (s_.rig.type == RigType::kDrum || s_.rig.type == RigType::kFlatTrack) {
+      r.abrasion_setup.rig_load = s_.rig.load;
+    }
     r.timeseries_columns = {"time_s"};
     r.timeseries_columns.insert(r.timeseries_columns.end(), rig_.channels().begin(),
                                 rig_.channels().end());

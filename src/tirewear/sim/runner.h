@@ -33,6 +33,7 @@
 #include "tirewear/common/warnings.h"
 #include "tirewear/sim/rig.h"
 #include "tirewear/sim/scenario.h"
+#include "tirewear/wear/emissions.h"
 
 namespace tirewear::sim {
 
@@ -144,6 +145,16 @@ struct CarResult {
   double max_lateral_error = 0.0;   ///< largest |offset| [m]
 };
 
+/// What the abrasion figures (sim/abrasion.h) need from the scenario, copied by the runner.
+struct AbrasionSetup {
+  wear::EmissionParams emissions;  ///< [emissions]
+  double new_tread_depth = 0.0;    ///< h0 [m]
+  double min_tread_depth = 0.0;    ///< wear.min_tread_depth [m]
+  /// The wheel load of a single-wheel rig (drum, flat track: rig.load_n) [N]; 0 where the rig
+  /// has no single imposed load (the car's static loads are in CarResult).
+  double rig_load = 0.0;
+};
+
 struct RunResult {
   std::string scenario_name;
   std::string rig_type;  ///< the rig's type() ("drum", "rear_axle", ...)
@@ -162,6 +173,7 @@ struct RunResult {
   MultiAxleResult multi_axle;                 ///< rig.type = "multi_axle" only
   CarResult car;                              ///< rig.type = "car" only
   EndOfLife end_of_life;                      ///< where the tread reached its minimum depth
+  AbrasionSetup abrasion_setup;               ///< for sim/abrasion.h
   /// What the run noticed (common/warnings.h; the codes are documented in docs/warnings.md),
   /// per (code, where), in order of first occurrence.
   common::WarningList warnings;

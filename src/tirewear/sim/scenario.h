@@ -30,6 +30,7 @@
 #include "tirewear/vehicle/multi_axle.h"
 #include "tirewear/vehicle/rear_axle.h"
 #include "tirewear/vehicle/vehicle_spec.h"
+#include "tirewear/wear/emissions.h"
 #include "tirewear/wear/wear_law.h"
 
 namespace tirewear::sim {
@@ -271,6 +272,8 @@ struct Scenario {
   SimulationConfig simulation;
   OutputConfig output;
   ProjectionConfig projection;
+  /// [emissions]: the airborne share, PM fractions and EMEP Tier 2 category (wear/emissions.h).
+  wear::EmissionParams emissions;
   /// The comment at the end of each key's line in the scenario file ("tire.tread_width_mm" ->
   /// "ESTIMATE: 6.0 in nominal tread width"), kept so that --dump-scenario writes the source
   /// notes and ESTIMATE labels back beside their keys.
