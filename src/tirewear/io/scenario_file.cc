@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "tirewear/common/units.h"
+#include "tirewear/io/emissions_section.h"
 #include "tirewear/io/errors.h"
 #include "tirewear/io/road_file.h"
 #include "tirewear/io/tir_file.h"
@@ -1142,7 +1143,7 @@ void PhaseFields(A& a, P& p) {
 
 constexpr std::string_view kSections =
     "scenario, tire, contact_patch, friction, rubber, thermal, wear, rig, axle, vehicle, road, "
-    "simulation, output, projection, profile, phase, sweep";
+    "simulation, output, projection, profile, phase, sweep, emissions";
 
 // ---- reading ------------------------------------------------------------------------------
 
@@ -1492,8 +1493,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   static const std::set<std::string> known = {
       "scenario",   "tire",    "unitire", "contact_patch", "friction", "rubber",     "thermal",
       "wear",       "rig",     "axle",    "vehicle",       "road",     "simulation", "output",
-      "projection", "profile", "phase",   "sweep"};  // [sweep] is read by
-                                                     // io/sweep_file.h
+      "projection", "profile", "phase",   "sweep",         "emissions"};  // [sweep] is read by
+                                                                          // io/sweep_file.h
   for (const auto& [k, v] : root) {
     if (!known.count(std::string(k.str()))) {
       throw InputError(source, LineOf(v), std::string(k.str()),
@@ -1530,6 +1531,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   ReadSection(r, root, "simulation", false, [&] { SimulationFields(r, s.simulation); });
   ReadSection(r, root, "output", false, [&] { OutputFields(r, s.output); });
   ReadSection(r, root, "projection", false, [&] { ProjectionFields(r, s.projection); });
+  ReadEmissionsSection(root, source, &s.emissions);  // io/emissions_section.h
   ReadProfiles(r, root, s);
   ReadPhases(r, root, s);
 
@@ -1600,6 +1602,7 @@ std::string WriteScenario(const Scenario& s_in) {
   OutputFields(w, s.output);
   w.Enter("projection");
   ProjectionFields(w, s.projection);
+  w.Raw(WriteEmissionsSection(s.emissions));
   for (auto& p : s.profiles) {
     w.Enter("profile." + p.name);
     ChannelUnit unit = ParseChannelUnit(p.channel);
