@@ -3,6 +3,7 @@
 //   tirewear calibrate SCENARIO (--phase NAME --mass-g M | --projected-mass-g M)
 //                      [--write FILE] [--output DIR] [--no-timeseries]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
+//   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
 //   tirewear --version | --help | SUBCOMMAND --help
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
 // Exit codes: 0 success, 1 runtime failure (also: another run holds the output folder's lock,
@@ -30,6 +31,7 @@
 #include "tirewear/io/scenario_file.h"
 #include "tirewear/io/sweep_file.h"
 #include "tirewear/io/tir_file.h"
+#include "tirewear/jobs/abrasion_index.h"
 #include "tirewear/jobs/calibration.h"
 #include "tirewear/jobs/sweep.h"
 #include "tirewear/jobs/tire_fit.h"
@@ -169,6 +171,40 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
   return 0;
 }
 
+/// tirewear abrasion-index: the candidate and the reference scenario (the same test with two
+/// tires, jobs/abrasion_index.h) run one after the other; their results go to candidate/ and
+/// reference/ of the output folder, the index to abrasion_index.json and stdout.
+int AbrasionIndexCommand(const std::string& candidate_path, const std::string& reference_path,
+                         std::string output) {
+  const sim::Scenario c = LoadScenario(candidate_path);
+  const sim::Scenario ref = LoadScenario(reference_path);
+  jobs::CheckSameTest(c, ref);
+  if (output.empty()) output = "results/" + c.name + "_abrasion_index";
+  io::ResultSet set(output);
+  ProgressLine progress(c.output.progress);
+  const auto run = [&](const sim::Scenario& s, const std::string& prefix, double start) {
+    sim::RunOptions opt;
+    const io::ResultOptions files = io::ResultOptionsFor(s);
+    opt.record_timeseries = files.timeseries;
+    opt.progress = [&](double f, const std::string& where) {
+      progress(start + 0.5 * f, prefix + where);
+    };
+    sim::RunResult r = sim::RunScenario(s, opt);
+    io::AddResults(r, set, files, prefix);
+    return r;
+  };
+  const sim::RunResult rc = run(c, "candidate/", 0.0);
+  const sim::RunResult rr = run(ref, "reference/", 0.5);
+  progress.Clear();
+  const jobs::AbrasionIndexResult index = jobs::AbrasionIndex(rc, rr, c.source);
+  set.Add("abrasion_index.json", jobs::AbrasionIndexJson(index, c.name, ref.name));
+  set.Publish();
+  std::cout << c.name << " (candidate) against " << ref.name << " (reference)\n"
+            << jobs::AbrasionIndexTable(index) << io::WarningSummary(rc) << io::WarningSummary(rr)
+            << "results: " << output << "\n";
+  return 0;
+}
+
 /// tirewear fit-tire: a brush tire fitted to a Magic Formula file (jobs/tire_fit.h).
 int FitTireCommand(const std::string& tir_path, double pressure_kpa, double tread_depth_mm,
                    double shore_a, const std::string& write_path, const std::string& carcass_of,
@@ -225,6 +261,7 @@ constexpr const char* kUsage =
     "       tirewear calibrate SCENARIO (--phase NAME --mass-g G | --projected-mass-g G)\n"
     "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
     "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
+    "       tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
     "       tirewear --version | --help | SUBCOMMAND --help\n";
@@ -295,6 +332,18 @@ int main(int argc, char** argv) {
   sweep->add_option("--output,-o", sweep_output,
                     "result directory (default: results/<scenario name>_sweep)");
 
+  std::string ai_candidate, ai_reference, ai_output;
+  CLI::App* ai = app.add_subcommand(
+      "abrasion-index",
+      "UN R117 abrasion index: candidate over reference abrasion rate on the same test");
+  ai->add_option("candidate", ai_candidate, "scenario TOML file with the candidate tire")
+      ->required();
+  ai->add_option("--reference", ai_reference,
+                 "scenario TOML file with the reference tire, the same phases and route")
+      ->required();
+  ai->add_option("--output,-o", ai_output,
+                 "result directory (default: results/<candidate name>_abrasion_index)");
+
   std::string fit_tir, fit_write, fit_carcass_of;
   double fit_pressure = 0.0, fit_depth = 8.0, fit_shore = 65.0, fit_load = 0.0;
   CLI::App* fit = app.add_subcommand(
@@ -342,6 +391,7 @@ int main(int argc, char** argv) {
                               projected, cal_write, cal_output, cal_no_ts);
     }
     if (sweep->parsed()) return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
+    if (ai->parsed()) return AbrasionIndexCommand(ai_candidate, ai_reference, ai_output);
     if (fit->parsed()) {
       return FitTireCommand(fit_tir, fit_pressure, fit_depth, fit_shore, fit_write, fit_carcass_of,
                             fit_load);
