@@ -2,6 +2,7 @@
 //   tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]
 //   tirewear calibrate SCENARIO (--phase NAME --mass-g M | --projected-mass-g M)
 //                      [--write FILE] [--output DIR] [--no-timeseries]
+//   tirewear calibrate SCENARIO --measurements FILE [--output DIR]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
 //   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
 //   tirewear --version | --help | SUBCOMMAND --help
@@ -146,6 +147,23 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
   return 0;
 }
 
+/// tirewear calibrate --measurements: several parameters fitted to several measured figures
+/// by weighted least squares (jobs/calibration.h, docs/calibration.md); the report on stdout,
+/// calibration.json and the calibrated scenario in the output folder.
+int CalibrateMeasurementsCommand(const std::string& scenario_path, const std::string& file,
+                                 std::string output) {
+  const jobs::MeasurementFile m = jobs::ReadMeasurementFile(file);
+  const sim::Scenario s = LoadScenario(scenario_path);
+  if (output.empty()) output = "results/" + s.name + "_calibration";
+  io::ResultSet set(output);
+  const jobs::MultiCalibrationResult r = jobs::CalibrateMeasurements(scenario_path, m);
+  set.Add("calibration.json", jobs::CalibrationJson(m, r));
+  set.Add(s.name + "_calibrated.toml", r.scenario_text);
+  set.Publish();
+  std::cout << jobs::CalibrationReport(m, r) << "results: " << output << "\n";
+  return 0;
+}
+
 int SweepCommand(const std::string& scenario_path, int threads, std::string output) {
   const io::SweepSpec spec = io::ReadSweepFile(scenario_path);
   // The cases' own names end in _caseNNN; the sweep is named after the file's scenario.
@@ -260,6 +278,7 @@ constexpr const char* kUsage =
     "usage: tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]\n"
     "       tirewear calibrate SCENARIO (--phase NAME --mass-g G | --projected-mass-g G)\n"
     "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
+    "       tirewear calibrate SCENARIO --measurements FILE [--output DIR]\n"
     "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
     "       tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
@@ -312,6 +331,12 @@ int main(int argc, char** argv) {
   cal_phase_opt->needs(cal_mass_opt);
   cal_mass_opt->needs(cal_phase_opt);
   cal_proj_opt->excludes(cal_phase_opt)->excludes(cal_mass_opt);
+  std::string cal_measurements;
+  CLI::Option* cal_meas_opt = cal->add_option(
+      "--measurements", cal_measurements,
+      "TOML file of [[parameter]] and [[measurement]] tables: fit the parameters to the "
+      "measured figures by weighted least squares (docs/calibration.md)");
+  cal_meas_opt->excludes(cal_phase_opt)->excludes(cal_mass_opt)->excludes(cal_proj_opt);
   cal->add_option("--write", cal_write,
                   "calibrated scenario file (default: <output>/<scenario name>_calibrated.toml)");
   cal->add_option("--output,-o", cal_output,
@@ -383,8 +408,12 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts);
     if (cal->parsed()) {
+      if (cal_meas_opt->count() > 0) {
+        return CalibrateMeasurementsCommand(cal_scenario, cal_measurements, cal_output);
+      }
       if (cal_proj_opt->count() == 0 && cal_mass_opt->count() == 0) {
-        return UsageError("calibrate needs --phase and --mass-g, or --projected-mass-g");
+        return UsageError(
+            "calibrate needs --phase and --mass-g, or --projected-mass-g, or --measurements");
       }
       const bool projected = cal_proj_opt->count() > 0;
       return CalibrateCommand(cal_scenario, cal_phase, projected ? cal_projected : cal_mass,

@@ -541,6 +541,18 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
   return spec;
 }
 
+std::string SetScenarioKeys(std::string_view text, const std::string& text_source,
+                            const std::vector<ScenarioKeyValue>& keys) {
+  toml::table root = ParseToml(text, text_source);
+  root.erase("sweep");
+  for (const ScenarioKeyValue& k : keys) {
+    const std::vector<Component> comps = SplitKey(k.source, k.line, k.key);
+    const toml::value<double> v(k.value);
+    SetKey(root, comps, v, k.source, k.line, k.key);
+  }
+  return Serialize(root);
+}
+
 SweepSpec ReadSweepFile(const std::string& path) {
   return ParseSweep(ReadScenarioText(path), path);
 }

@@ -114,6 +114,21 @@ struct SweepSpec {
   std::vector<SweepCase> cases;              ///< in case-index order
 };
 
+/// A dotted scenario key set to a number by SetScenarioKeys; source and line name where the
+/// key was given (a measurement file's [[parameter]]), for messages.
+struct ScenarioKeyValue {
+  std::string key;  ///< as a swept key: "wear.power_law_k2", "phase[0].duration_s"
+  double value = 0.0;
+  std::string source;
+  int line = 0;
+};
+
+/// Scenario text with the keys set as a sweep case sets its swept keys (the same key syntax
+/// and checks: every section on the way must exist), serialized by toml++; a [sweep] table is
+/// dropped. Throws InputError naming the key's source, line and key.
+std::string SetScenarioKeys(std::string_view text, const std::string& text_source,
+                            const std::vector<ScenarioKeyValue>& keys);
+
 /// Parses the [sweep] table of scenario text and builds every case. `source` names the text
 /// in messages. Throws InputError.
 SweepSpec ParseSweep(std::string_view text, const std::string& source);
