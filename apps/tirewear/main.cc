@@ -2,7 +2,9 @@
 //   tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]
 //   tirewear calibrate SCENARIO (--phase NAME --mass-g M | --projected-mass-g M)
 //                      [--write FILE] [--output DIR] [--no-timeseries]
+//   tirewear calibrate SCENARIO --measurements FILE [--output DIR]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
+//   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
 //   tirewear --version | --help | SUBCOMMAND --help
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
 // Exit codes: 0 success, 1 runtime failure (also: another run holds the output folder's lock,
@@ -30,6 +32,7 @@
 #include "tirewear/io/scenario_file.h"
 #include "tirewear/io/sweep_file.h"
 #include "tirewear/io/tir_file.h"
+#include "tirewear/jobs/abrasion_index.h"
 #include "tirewear/jobs/calibration.h"
 #include "tirewear/jobs/sweep.h"
 #include "tirewear/jobs/tire_fit.h"
@@ -144,6 +147,23 @@ int CalibrateCommand(const std::string& scenario_path, const std::string& phase,
   return 0;
 }
 
+/// tirewear calibrate --measurements: several parameters fitted to several measured figures
+/// by weighted least squares (jobs/calibration.h, docs/calibration.md); the report on stdout,
+/// calibration.json and the calibrated scenario in the output folder.
+int CalibrateMeasurementsCommand(const std::string& scenario_path, const std::string& file,
+                                 std::string output) {
+  const jobs::MeasurementFile m = jobs::ReadMeasurementFile(file);
+  const sim::Scenario s = LoadScenario(scenario_path);
+  if (output.empty()) output = "results/" + s.name + "_calibration";
+  io::ResultSet set(output);
+  const jobs::MultiCalibrationResult r = jobs::CalibrateMeasurements(scenario_path, m);
+  set.Add("calibration.json", jobs::CalibrationJson(m, r));
+  set.Add(s.name + "_calibrated.toml", r.scenario_text);
+  set.Publish();
+  std::cout << jobs::CalibrationReport(m, r) << "results: " << output << "\n";
+  return 0;
+}
+
 int SweepCommand(const std::string& scenario_path, int threads, std::string output) {
   const io::SweepSpec spec = io::ReadSweepFile(scenario_path);
   // The cases' own names end in _caseNNN; the sweep is named after the file's scenario.
@@ -166,6 +186,40 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
     }
     std::cerr << "tirewear: " << r.failed << " of " << n << " cases failed\n";
   }
+  return 0;
+}
+
+/// tirewear abrasion-index: the candidate and the reference scenario (the same test with two
+/// tires, jobs/abrasion_index.h) run one after the other; their results go to candidate/ and
+/// reference/ of the output folder, the index to abrasion_index.json and stdout.
+int AbrasionIndexCommand(const std::string& candidate_path, const std::string& reference_path,
+                         std::string output) {
+  const sim::Scenario c = LoadScenario(candidate_path);
+  const sim::Scenario ref = LoadScenario(reference_path);
+  jobs::CheckSameTest(c, ref);
+  if (output.empty()) output = "results/" + c.name + "_abrasion_index";
+  io::ResultSet set(output);
+  ProgressLine progress(c.output.progress);
+  const auto run = [&](const sim::Scenario& s, const std::string& prefix, double start) {
+    sim::RunOptions opt;
+    const io::ResultOptions files = io::ResultOptionsFor(s);
+    opt.record_timeseries = files.timeseries;
+    opt.progress = [&](double f, const std::string& where) {
+      progress(start + 0.5 * f, prefix + where);
+    };
+    sim::RunResult r = sim::RunScenario(s, opt);
+    io::AddResults(r, set, files, prefix);
+    return r;
+  };
+  const sim::RunResult rc = run(c, "candidate/", 0.0);
+  const sim::RunResult rr = run(ref, "reference/", 0.5);
+  progress.Clear();
+  const jobs::AbrasionIndexResult index = jobs::AbrasionIndex(rc, rr, c.source);
+  set.Add("abrasion_index.json", jobs::AbrasionIndexJson(index, c.name, ref.name));
+  set.Publish();
+  std::cout << c.name << " (candidate) against " << ref.name << " (reference)\n"
+            << jobs::AbrasionIndexTable(index) << io::WarningSummary(rc) << io::WarningSummary(rr)
+            << "results: " << output << "\n";
   return 0;
 }
 
@@ -224,7 +278,9 @@ constexpr const char* kUsage =
     "usage: tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]\n"
     "       tirewear calibrate SCENARIO (--phase NAME --mass-g G | --projected-mass-g G)\n"
     "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
+    "       tirewear calibrate SCENARIO --measurements FILE [--output DIR]\n"
     "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
+    "       tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
     "       tirewear --version | --help | SUBCOMMAND --help\n";
@@ -275,6 +331,12 @@ int main(int argc, char** argv) {
   cal_phase_opt->needs(cal_mass_opt);
   cal_mass_opt->needs(cal_phase_opt);
   cal_proj_opt->excludes(cal_phase_opt)->excludes(cal_mass_opt);
+  std::string cal_measurements;
+  CLI::Option* cal_meas_opt = cal->add_option(
+      "--measurements", cal_measurements,
+      "TOML file of [[parameter]] and [[measurement]] tables: fit the parameters to the "
+      "measured figures by weighted least squares (docs/calibration.md)");
+  cal_meas_opt->excludes(cal_phase_opt)->excludes(cal_mass_opt)->excludes(cal_proj_opt);
   cal->add_option("--write", cal_write,
                   "calibrated scenario file (default: <output>/<scenario name>_calibrated.toml)");
   cal->add_option("--output,-o", cal_output,
@@ -294,6 +356,18 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   sweep->add_option("--output,-o", sweep_output,
                     "result directory (default: results/<scenario name>_sweep)");
+
+  std::string ai_candidate, ai_reference, ai_output;
+  CLI::App* ai = app.add_subcommand(
+      "abrasion-index",
+      "UN R117 abrasion index: candidate over reference abrasion rate on the same test");
+  ai->add_option("candidate", ai_candidate, "scenario TOML file with the candidate tire")
+      ->required();
+  ai->add_option("--reference", ai_reference,
+                 "scenario TOML file with the reference tire, the same phases and route")
+      ->required();
+  ai->add_option("--output,-o", ai_output,
+                 "result directory (default: results/<candidate name>_abrasion_index)");
 
   std::string fit_tir, fit_write, fit_carcass_of;
   double fit_pressure = 0.0, fit_depth = 8.0, fit_shore = 65.0, fit_load = 0.0;
@@ -334,14 +408,19 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts);
     if (cal->parsed()) {
+      if (cal_meas_opt->count() > 0) {
+        return CalibrateMeasurementsCommand(cal_scenario, cal_measurements, cal_output);
+      }
       if (cal_proj_opt->count() == 0 && cal_mass_opt->count() == 0) {
-        return UsageError("calibrate needs --phase and --mass-g, or --projected-mass-g");
+        return UsageError(
+            "calibrate needs --phase and --mass-g, or --projected-mass-g, or --measurements");
       }
       const bool projected = cal_proj_opt->count() > 0;
       return CalibrateCommand(cal_scenario, cal_phase, projected ? cal_projected : cal_mass,
                               projected, cal_write, cal_output, cal_no_ts);
     }
     if (sweep->parsed()) return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
+    if (ai->parsed()) return AbrasionIndexCommand(ai_candidate, ai_reference, ai_output);
     if (fit->parsed()) {
       return FitTireCommand(fit_tir, fit_pressure, fit_depth, fit_shore, fit_write, fit_carcass_of,
                             fit_load);

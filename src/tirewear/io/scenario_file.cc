@@ -16,6 +16,7 @@
 
 #include "tirewear/common/data_dir.h"
 #include "tirewear/common/units.h"
+#include "tirewear/io/emissions_section.h"
 #include "tirewear/io/errors.h"
 #include "tirewear/io/road_file.h"
 #include "tirewear/io/route_file.h"
@@ -1248,8 +1249,9 @@ void PhaseFields(A& a, P& p) {
 }
 
 constexpr std::string_view kSections =
-    "scenario, tire, contact_patch, friction, rubber, thermal, wear, rig, axle, vehicle, road, "
-    "simulation, output, projection, profile, phase, sweep";
+    "scenario, tire, unitire, contact_patch, friction, rubber, thermal, wear, rig, axle, vehicle, "
+    "car, driver, road, "
+    "simulation, output, projection, profile, phase, sweep, emissions";
 
 // ---- reading ------------------------------------------------------------------------------
 
@@ -1703,14 +1705,11 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   Reader r(source);
   r.KeepNotes(text, &s.notes);
 
-  static const std::set<std::string> known = {"scenario",      "tire",     "unitire",
-                                              "contact_patch", "friction", "rubber",
-                                              "thermal",       "wear",     "rig",
-                                              "axle",          "vehicle",  "road",
-                                              "simulation",    "output",   "projection",
-                                              "profile",       "phase",    "sweep",
-                                              "car",           "driver"};  // [sweep] is read by
-                                                                           // io/sweep_file.h
+  // [sweep] is read by io/sweep_file.h.
+  static const std::set<std::string> known = {
+      "scenario",   "tire",    "unitire", "contact_patch", "friction", "rubber",     "thermal",
+      "wear",       "rig",     "axle",    "vehicle",       "road",     "simulation", "output",
+      "projection", "profile", "phase",   "sweep",         "car",      "driver",     "emissions"};
   for (const auto& [k, v] : root) {
     if (!known.count(std::string(k.str()))) {
       throw InputError(source, LineOf(v), std::string(k.str()),
@@ -1756,6 +1755,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source,
   ReadSection(r, root, "simulation", false, [&] { SimulationFields(r, s.simulation); });
   ReadSection(r, root, "output", false, [&] { OutputFields(r, s.output); });
   ReadSection(r, root, "projection", false, [&] { ProjectionFields(r, s.projection); });
+  ReadEmissionsSection(root, source, &s.emissions);  // io/emissions_section.h
   ReadProfiles(r, root, s);
   ReadPhases(r, root, s);
 
@@ -1833,6 +1833,7 @@ std::string WriteScenario(const Scenario& s_in) {
   OutputFields(w, s.output);
   w.Enter("projection");
   ProjectionFields(w, s.projection);
+  w.Raw(WriteEmissionsSection(s.emissions));
   for (auto& p : s.profiles) {
     w.Enter("profile." + p.name);
     ChannelUnit unit = ParseChannelUnit(p.channel);

@@ -248,6 +248,7 @@ bool IsFigure(const std::string& figure, const std::vector<std::string>& phases,
     return true;
   }
   if (owner == "lateral_wear" && in(kSweepLateralWearFigures)) return true;
+  if (owner == "abrasion" && in(kSweepAbrasionFigures)) return true;
   return owner == "projection" && has_projection &&
          (in(kSweepProjectionFigures) || in(kSweepProjectionSpreadFigures));
 }
@@ -538,6 +539,18 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
   }
   RefuseBrokenBase(text, source, base_dir, spec);
   return spec;
+}
+
+std::string SetScenarioKeys(std::string_view text, const std::string& text_source,
+                            const std::vector<ScenarioKeyValue>& keys) {
+  toml::table root = ParseToml(text, text_source);
+  root.erase("sweep");
+  for (const ScenarioKeyValue& k : keys) {
+    const std::vector<Component> comps = SplitKey(k.source, k.line, k.key);
+    const toml::value<double> v(k.value);
+    SetKey(root, comps, v, k.source, k.line, k.key);
+  }
+  return Serialize(root);
 }
 
 SweepSpec ReadSweepFile(const std::string& path) {

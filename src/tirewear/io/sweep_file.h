@@ -29,9 +29,9 @@
 // Figures (the names of sim/sweep.h and summary.json): "<P>.<field>" for P = "total" or a
 // reported phase name, field one of kSweepPhaseFigures; "projection.<field>" for the fields
 // of kSweepProjectionFigures when the scenario has a [projection] section; "lateral_wear.<f>"
-// for the n-axle vehicle. On every rig "WHEEL.<P>.<field>" names one wheel's figure
-// (sim/figures.h); the wheel names are not checked here (a figure that no case reports leaves
-// the sweep without a best case).
+// for the n-axle vehicle; "abrasion.<field>" for kSweepAbrasionFigures. On every rig
+// "WHEEL.<P>.<field>" names one wheel's figure (sim/figures.h); the wheel names are not checked
+// here (a figure that no case reports leaves the sweep without a best case).
 
 #include <array>
 #include <string>
@@ -72,6 +72,31 @@ inline constexpr std::array<std::string_view, 6> kSweepProjectionFigures = {
 inline constexpr std::array<std::string_view, 4> kSweepProjectionSpreadFigures = {
     "num_seeds", "phase_distance_km", "mass_loss_sd_g", "mass_loss_cv"};
 
+/// Abrasion figures (sim/abrasion.h): "abrasion.FIELD" for the vehicle, "WHEEL.abrasion.FIELD"
+/// per tire. test_load_t, test_mass_t and mg_per_km_per_t only where the loads are known,
+/// projected_life_km only where the tread wore, mean_speed_kmh and emep_* the vehicle's only.
+inline constexpr std::array<std::string_view, 20> kSweepAbrasionFigures = {
+    "mass_loss_g",
+    "distance_km",
+    "mg_per_km",
+    "test_load_t",
+    "test_mass_t",
+    "mg_per_km_per_t",
+    "depth_loss_mm_per_10000km",
+    "projected_life_km",
+    "airborne_mg_per_km",
+    "pm10_mg_per_km",
+    "pm2_5_mg_per_km",
+    "pm1_mg_per_km",
+    "pm0_1_mg_per_km",
+    "mean_speed_kmh",
+    "emep_speed_correction",
+    "emep_tsp_mg_per_km",
+    "emep_pm10_mg_per_km",
+    "emep_pm2_5_mg_per_km",
+    "emep_pm1_mg_per_km",
+    "emep_pm0_1_mg_per_km"};
+
 struct SweepCase {
   int index = 0;  ///< 0-based case number
   /// (swept key, value as printed: numbers shortest round-trip, strings unquoted), in the
@@ -88,6 +113,21 @@ struct SweepSpec {
   std::vector<std::string> keys;             ///< swept keys, in file order
   std::vector<SweepCase> cases;              ///< in case-index order
 };
+
+/// A dotted scenario key set to a number by SetScenarioKeys; source and line name where the
+/// key was given (a measurement file's [[parameter]]), for messages.
+struct ScenarioKeyValue {
+  std::string key;  ///< as a swept key: "wear.power_law_k2", "phase[0].duration_s"
+  double value = 0.0;
+  std::string source;
+  int line = 0;
+};
+
+/// Scenario text with the keys set as a sweep case sets its swept keys (the same key syntax
+/// and checks: every section on the way must exist), serialized by toml++; a [sweep] table is
+/// dropped. Throws InputError naming the key's source, line and key.
+std::string SetScenarioKeys(std::string_view text, const std::string& text_source,
+                            const std::vector<ScenarioKeyValue>& keys);
 
 /// Parses the [sweep] table of scenario text and builds every case. `source` names the text
 /// in messages. Throws InputError.

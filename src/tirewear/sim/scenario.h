@@ -32,6 +32,7 @@
 #include "tirewear/vehicle/passenger_car.h"
 #include "tirewear/vehicle/rear_axle.h"
 #include "tirewear/vehicle/vehicle_spec.h"
+#include "tirewear/wear/emissions.h"
 #include "tirewear/wear/wear_law.h"
 
 namespace tirewear::sim {
@@ -297,6 +298,8 @@ struct Scenario {
   SimulationConfig simulation;
   OutputConfig output;
   ProjectionConfig projection;
+  /// [emissions]: the airborne share, PM fractions and EMEP Tier 2 category (wear/emissions.h).
+  wear::EmissionParams emissions;
   /// The comment at the end of each key's line in the scenario file ("tire.tread_width_mm" ->
   /// "ESTIMATE: 6.0 in nominal tread width"), kept so that --dump-scenario writes the source
   /// notes and ESTIMATE labels back beside their keys.
