@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -32,6 +33,7 @@
 #include "tirewear/io/tir_file.h"
 #include "tirewear/jobs/calibration.h"
 #include "tirewear/jobs/sweep.h"
+#include "tirewear/jobs/tir_export.h"
 #include "tirewear/jobs/tire_fit.h"
 #include "tirewear/sim/runner.h"
 
@@ -219,6 +221,35 @@ int FitTireCommand(const std::string& tir_path, double pressure_kpa, double trea
   return 0;
 }
 
+/// tirewear export-tir: a Magic Formula 6.1 .tir fitted to a scenario's brush tire
+/// (jobs/tir_export.h).
+int ExportTirCommand(const std::string& scenario_path, const std::string& output_path,
+                     double load_n, double pressure_kpa, double temperature_c, double speed_kmh) {
+  const sim::Scenario s = io::ReadScenarioFile(scenario_path);
+  jobs::TirExportOptions options;
+  options.nominal_load = load_n;
+  options.pressure = pressure_kpa * 1e3;
+  if (!std::isnan(temperature_c)) options.temperature = temperature_c + 273.15;
+  if (speed_kmh > 0.0) options.speed = speed_kmh / 3.6;
+  const auto start = std::chrono::steady_clock::now();
+  const jobs::TirExportResult r = jobs::ExportTir(s, options);
+  const std::string text = jobs::TirExportText(r, scenario_path);
+  io::WriteFileAtomic(output_path, text);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The header of the file (its `$` lines before [MDI_HEADER]) is the report.
+  for (std::size_t pos = 0; pos < text.size() && text[pos] == '$';) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::string line = text.substr(pos, nl - pos);
+    if (line.rfind("$---", 0) == 0) break;
+    std::cout << line.substr(std::min<std::size_t>(line.size(), 2)) << "\n";
+    pos = nl + 1;
+  }
+  std::cout << fmt::format("{} objective evaluations, {:.2f} s\nwritten: {}\n", r.evaluations, wall,
+                           output_path);
+  return 0;
+}
+
 /// The usage lines printed with a usage error (CLI11's own message comes first).
 constexpr const char* kUsage =
     "usage: tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]\n"
@@ -227,6 +258,8 @@ constexpr const char* kUsage =
     "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
+    "       tirewear export-tir SCENARIO --output FILE.tir [--load-n FNOMIN] [--pressure-kpa P]\n"
+    "                           [--temperature-c T] [--speed-kmh V]\n"
     "       tirewear --version | --help | SUBCOMMAND --help\n";
 
 int UsageError(const std::string& what) {
@@ -320,6 +353,24 @@ int main(int argc, char** argv) {
                   "file for the fitted [tire], [contact_patch], [friction], [rubber] sections")
       ->required();
 
+  std::string exp_scenario, exp_output;
+  double exp_load = 0.0, exp_pressure = 0.0, exp_temperature = std::nan(""), exp_speed = 0.0;
+  CLI::App* exp = app.add_subcommand(
+      "export-tir", "fit a Magic Formula 6.1 .tir file to a scenario's brush tire");
+  exp->add_option("scenario", exp_scenario, "scenario TOML file with a brush tire")->required();
+  exp->add_option("--output,-o", exp_output, "the .tir file to write")->required();
+  exp->add_option("--load-n", exp_load,
+                  "FNOMIN [N] > 0; the fit uses 0.5-1.5 x (default: the scenario's [rig] load)")
+      ->check(CLI::PositiveNumber);
+  exp->add_option("--pressure-kpa", exp_pressure,
+                  "inflation pressure [kPa] > 0 (default: the scenario's tire pressure)")
+      ->check(CLI::PositiveNumber);
+  exp->add_option("--temperature-c", exp_temperature,
+                  "tread temperature [C] (default: the scenario's initial temperature)")
+      ->check(CLI::Range(-60.0, 200.0));
+  exp->add_option("--speed-kmh", exp_speed, "speed of the fit and LONGVL [km/h] (default 60.12)")
+      ->check(CLI::Range(4.0, 400.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -345,6 +396,10 @@ int main(int argc, char** argv) {
     if (fit->parsed()) {
       return FitTireCommand(fit_tir, fit_pressure, fit_depth, fit_shore, fit_write, fit_carcass_of,
                             fit_load);
+    }
+    if (exp->parsed()) {
+      return ExportTirCommand(exp_scenario, exp_output, exp_load, exp_pressure, exp_temperature,
+                              exp_speed);
     }
   } catch (const io::InputError& e) {
     std::cerr << "tirewear: error: " << e.what() << "\n";
