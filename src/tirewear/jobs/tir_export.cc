@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <nlopt.hpp>
 #include <regex>
@@ -175,13 +176,35 @@ bool ParseSize(const std::string& name, double* width, double* aspect, double* r
   return true;
 }
 
+// The 1-based line of `key = ...` in [section] of the TOML file at `path` (0 where not found or
+// unreadable): the line an error about that key names.
+int KeyLine(const std::string& path, std::string_view section, std::string_view key) {
+  std::ifstream in(path);
+  std::string line;
+  bool inside = false;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    if (line[b] == '[') {
+      const std::size_t e = line.find(']', b);
+      inside = e != std::string::npos && line.substr(b + 1, e - b - 1) == section;
+      continue;
+    }
+    if (inside && line.compare(b, key.size(), key) == 0) {
+      const std::size_t eq = line.find_first_not_of(" \t", b + key.size());
+      if (eq != std::string::npos && line[eq] == '=') return n;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 TirExportResult ExportTir(const sim::Scenario& s, const TirExportOptions& o) {
   if (s.corner.tire_model != sim::TireModelKind::kBrush) {
-    throw common::InputError(s.source, 0, "tire.model",
-                             "export-tir fits the Magic Formula to a brush tire; this scenario's "
-                             "tire is another model");
+    throw common::InputError(s.source, KeyLine(s.source, "tire", "model"), "tire.model",
+                             "export-tir fits the Magic Formula to a brush tire (model = "
+                             "\"brush\"); this scenario's tire is another model");
   }
   if (o.load_factors.size() < 2 || !(o.speed > 1.0) || o.max_evaluations < 10) {
     throw std::invalid_argument(
