@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -162,6 +163,10 @@ TEST(TirExport, FitTireOnTheWrittenFileGivesTheOriginalBackWithinTenPercent) {
     EXPECT_NEAR(p.ky_brush / b.ky, 1.0, kRoundTripTolerance);
     EXPECT_NEAR(p.fx_peak_brush / b.dx, 1.0, kRoundTripTolerance);
     EXPECT_NEAR(p.fy_peak_brush / b.dy, 1.0, kRoundTripTolerance);
+    // Printed for docs/tire_fit.md (measured, not asserted beyond the tolerance above).
+    std::printf("round trip at %.0f N: K_x %+.2f %%, K_y %+.2f %%, D_x %+.2f %%, D_y %+.2f %%\n",
+                p.load, 100.0 * (p.kx_brush / b.kx - 1.0), 100.0 * (p.ky_brush / b.ky - 1.0),
+                100.0 * (p.fx_peak_brush / b.dx - 1.0), 100.0 * (p.fy_peak_brush / b.dy - 1.0));
   }
 }
 
