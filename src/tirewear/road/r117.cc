@@ -291,7 +291,12 @@ SectionDraws DrawSection(std::mt19937_64& rng, const R117SectionParams& p, doubl
     e.stop_u = Uniform(rng);
     e.dwell_s = Between(Uniform(rng), p.stop_dwell_min_s, p.stop_dwell_max_s);
     const double curve = e.turn_rad * e.radius_m;  // clothoids and arc together
-    if (s + e.straight_m + curve + p.straight_min_m > length) break;
+    // The last elements are shortened to fit, so that the section does not end on one long
+    // straight (which would dilute its spreads): the straight is cut to leave room for the
+    // curve and a final straight of at least straight_min_m.
+    const double room = length - s - curve - p.straight_min_m;
+    if (room < p.straight_min_m) break;
+    e.straight_m = std::min(e.straight_m, room);
     s += e.straight_m + curve;
     d.elements.push_back(e);
   }
