@@ -153,6 +153,13 @@ GpsPath GpsToPath(const std::vector<GpsSample>& samples, const GpsOptions& optio
                                 std::to_string(px.size()) +
                                 " distinct positions) is shorter than 2 resampling steps");
   }
+  // A bound on the grid, so that a hostile track or step cannot exhaust memory: 1e7 points is
+  // 20,000 km at the default 2 m step.
+  if (length / options.step_m > 1e7) {
+    throw std::invalid_argument(where + "a path of " + std::to_string(length) +
+                                " m resampled every " + std::to_string(options.step_m) +
+                                " m needs more than 10,000,000 points: give a larger step_m");
+  }
   // Uniform grid: the length divided into whole steps close to step_m.
   const auto pieces = static_cast<std::size_t>(std::ceil(length / options.step_m - 1e-9));
   const double h = length / static_cast<double>(pieces);

@@ -133,6 +133,14 @@ std::vector<double> PlanSpeedUnderLimit(const DistanceProfile& p, const DrivingL
         "driving limits: max_acceleration, max_deceleration, max_lateral and step must be > 0");
   }
   const std::size_t n = p.distance.size();
+  // A bound on the planning grid, so that a hostile length or step cannot exhaust memory:
+  // 2e7 points is 20,000 km at the default 1 m step (about 500 MB of planning arrays).
+  constexpr double kMaxGridPoints = 2e7;
+  if (n > 0 && p.distance.back() / limits.step + static_cast<double>(n) > kMaxGridPoints) {
+    throw std::invalid_argument("a route of " + Num(p.distance.back()) + " m planned every " +
+                                Num(limits.step) +
+                                " m needs more than 20,000,000 points: give a larger step");
+  }
   // Grid: every sample, and points every `step` between them.
   grid->clear();
   std::vector<double> cap;  // speed bound at each grid point [m/s]

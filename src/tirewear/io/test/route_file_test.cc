@@ -144,6 +144,21 @@ TEST(RouteCsvTest, ConsecutiveStopsAreRefusedWithTheFile) {
   std::filesystem::remove(file);
 }
 
+TEST(RouteCsvTest, AHugeDistanceIsRefusedNotPlanned) {
+  // 1e12 m at the 1 m planning step would need 1e12 points: refused with the file and key
+  // before any memory is taken.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "tw_route_huge.csv";
+  std::ofstream(file) << "distance_m,curvature_1pm,grade_pct,speed_kmh\n0,0,0,50\n1e12,0,0,50\n";
+  const std::string message = ErrorOf([&] {
+    ReadRouteCsvAsRoute(file.string(), road::SpeedMode::kLimit, {}, "phase[0].route_file");
+  });
+  EXPECT_EQ(message, file.string() +
+                         ": key 'phase[0].route_file': route 'route': a route of "
+                         "1000000000000.000000 m planned every 1.000000 m needs more than "
+                         "20,000,000 points: give a larger step");
+  std::filesystem::remove(file);
+}
+
 TEST(GpsCsvTest, ReadsSamplesWithAndWithoutTime) {
   const std::vector<road::GpsSample> a =
       ParseGpsCsv("lat_deg,lon_deg,elevation_m\n48.1,11.5,520\n48.2,11.6,521\n", "g.csv");

@@ -158,6 +158,13 @@ TEST(GpsTrackTest, RampGradeAndSpeedFromTime) {
   DistanceProfile limit{{0.0}, {0.0}, {0.0}, {15.0}};
   const Route l = RouteFromGps("ramp", track, {}, &limit, SpeedMode::kLimit);
   EXPECT_NEAR(*std::max_element(l.speed.begin(), l.speed.end()), 15.0, 1e-9);
+  // A track across half the globe at a 1 mm step would need 2e10 points: refused.
+  GpsOptions fine;
+  fine.step_m = 0.001;
+  fine.smoothing_length_m = 0.01;
+  std::vector<GpsSample> far = {GpsSample{0.0, 0.0, 0.0, {}}, GpsSample{0.0, 90.0, 0.0, {}},
+                                GpsSample{0.0, 179.0, 0.0, {}}};
+  EXPECT_THROW(GpsToPath(far, fine), std::invalid_argument);
   track[3].time_s = 1.0;  // a time on one sample only
   EXPECT_THROW(RouteFromGps("ramp", track, {}, &limit), std::invalid_argument);
 }
