@@ -188,7 +188,7 @@ std::string SummaryJson(const RunResult& r) {
     root["all_tires"] = all;
   }
   if (r.multi_axle.enabled) root["lateral_wear"] = MultiAxleJson(r.multi_axle);
-  root["abrasion"] = AbrasionJson(r);
+  root["abrasion_figures"] = AbrasionJson(r);
   {
     // Always present: reached = false when the tread lasted the run (sim/runner.h EndOfLife).
     const sim::EndOfLife& e = r.end_of_life;

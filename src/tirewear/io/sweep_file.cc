@@ -248,7 +248,7 @@ bool IsFigure(const std::string& figure, const std::vector<std::string>& phases,
     return true;
   }
   if (owner == "lateral_wear" && in(kSweepLateralWearFigures)) return true;
-  if (owner == "abrasion" && in(kSweepAbrasionFigures)) return true;
+  if (owner == "abrasion_figures" && in(kSweepAbrasionFigures)) return true;
   return owner == "projection" && has_projection &&
          (in(kSweepProjectionFigures) || in(kSweepProjectionSpreadFigures));
 }

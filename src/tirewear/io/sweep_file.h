@@ -29,7 +29,7 @@
 // Figures (the names of sim/sweep.h and summary.json): "<P>.<field>" for P = "total" or a
 // reported phase name, field one of kSweepPhaseFigures; "projection.<field>" for the fields
 // of kSweepProjectionFigures when the scenario has a [projection] section; "lateral_wear.<f>"
-// for the n-axle vehicle; "abrasion.<field>" for kSweepAbrasionFigures. On every rig
+// for the n-axle vehicle; "abrasion_figures.<field>" for kSweepAbrasionFigures. On every rig
 // "WHEEL.<P>.<field>" names one wheel's figure (sim/figures.h); the wheel names are not checked
 // here (a figure that no case reports leaves the sweep without a best case).
 
@@ -72,7 +72,8 @@ inline constexpr std::array<std::string_view, 6> kSweepProjectionFigures = {
 inline constexpr std::array<std::string_view, 4> kSweepProjectionSpreadFigures = {
     "num_seeds", "phase_distance_km", "mass_loss_sd_g", "mass_loss_cv"};
 
-/// Abrasion figures (sim/abrasion.h): "abrasion.FIELD" for the vehicle, "WHEEL.abrasion.FIELD"
+/// Abrasion figures (sim/abrasion.h): "abrasion_figures.FIELD" for the vehicle,
+/// "WHEEL.abrasion_figures.FIELD"
 /// per tire. test_load_t, test_mass_t and mg_per_km_per_t only where the loads are known,
 /// projected_life_km only where the tread wore, mean_speed_kmh and emep_* the vehicle's only.
 inline constexpr std::array<std::string_view, 20> kSweepAbrasionFigures = {

@@ -297,10 +297,11 @@ class Model {
         if (it == figures.end()) {
           throw io::InputError(
               m_.path, x.line, fmt::format("measurement[{}].figure", i),
-              fmt::format("no figure '{}' in the results of {} (figures are named as in "
-                          "sweeps: total.mass_loss_g, PHASE.mg_per_km, abrasion.mg_per_km_per_t, "
-                          "WHEEL.PHASE.FIELD; docs/calibration.md)",
-                          x.figure, paths_[s]));
+              fmt::format(
+                  "no figure '{}' in the results of {} (figures are named as in "
+                  "sweeps: total.mass_loss_g, PHASE.mg_per_km, abrasion_figures.mg_per_km_per_t, "
+                  "WHEEL.PHASE.FIELD; docs/calibration.md)",
+                  x.figure, paths_[s]));
         }
         out[i] = it->second;
       }

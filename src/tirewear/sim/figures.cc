@@ -75,11 +75,13 @@ std::vector<std::pair<std::string, double>> Figures(const RunResult& r) {
     }
     out.emplace_back("lateral_wear.total_mass_g", total * m.scale * 1e3);
   }
-  // Abrasion and particle figures (sim/abrasion.h): "abrasion.FIELD" for the vehicle (with
-  // the EMEP Tier 2 factor of the trip), "WHEEL.abrasion.FIELD" per tire.
+  // Abrasion and particle figures (sim/abrasion.h): "abrasion_figures.FIELD" for the vehicle (with
+  // the EMEP Tier 2 factor of the trip), "WHEEL.abrasion_figures.FIELD" per tire (not
+  // "abrasion": phases are often named so).
   const VehicleAbrasion a = AbrasionOf(r);
-  Add(&out, "abrasion", VehicleAbrasionFields(a));
-  for (const AbrasionFigures& t : a.tires) Add(&out, t.name + ".abrasion", TireAbrasionFields(t));
+  Add(&out, "abrasion_figures", VehicleAbrasionFields(a));
+  for (const AbrasionFigures& t : a.tires)
+    Add(&out, t.name + ".abrasion_figures", TireAbrasionFields(t));
   return out;
 }
 

@@ -8,7 +8,7 @@
 //            the rig's; temperatures: mean of the wheels' means, extremes over all wheels);
 //   <owner>  a reported phase's name, "total" (the reported phases), "projection" (with a
 //            [projection]), or, for the n-axle vehicle, "lateral_wear" (the whole-patch wear
-//            scaled to the target distance), or "abrasion" (sim/abrasion.h: mg/km, mg/km/t,
+//            scaled to the target distance), or "abrasion_figures" (sim/abrasion.h: mg/km, mg/km/t,
 //            depth per 10,000 km, life, particles; the vehicle's with the EMEP Tier 2 factor);
 //   <field>  PhaseFields / ProjectionFields below, or lateral_wear's mass_g, height_mm,
 //            friction_energy_j (per wheel) and total_mass_g (no wheel prefix).

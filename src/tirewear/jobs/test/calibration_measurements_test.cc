@@ -60,7 +60,7 @@ TEST_F(CalibrateMeasurements, RecoversTwoParametersFromTheModelsOwnFigures) {
   const auto j = nlohmann::json::parse(ReadFile(dir_ / "truth" / "summary.json"));
   const double a = j["all_tires"]["phases"][0]["mass_loss_g"].get<double>();
   const double b = j["all_tires"]["phases"][1]["mass_loss_g"].get<double>();
-  const double mg_km_t = j["abrasion"]["vehicle"]["mg_per_km_per_t"].get<double>();
+  const double mg_km_t = j["abrasion_figures"]["vehicle"]["mg_per_km_per_t"].get<double>();
   ASSERT_GT(a, 0.0);
   ASSERT_GT(b, 2.0 * a);  // the phases differ in power density
   // Three measurements (one an abrasion figure), 1 % uncertainties.
@@ -71,7 +71,7 @@ TEST_F(CalibrateMeasurements, RecoversTwoParametersFromTheModelsOwnFigures) {
           "uncertainty = {:.17g}\n"
           "[[measurement]]\nfigure = \"tire.b.mass_loss_g\"\nvalue = {:.17g}\n"
           "uncertainty = {:.17g}\n"
-          "[[measurement]]\nfigure = \"abrasion.mg_per_km_per_t\"\nvalue = {:.17g}\n"
+          "[[measurement]]\nfigure = \"abrasion_figures.mg_per_km_per_t\"\nvalue = {:.17g}\n"
           "uncertainty = {:.17g}\n",
           a, 0.01 * a, b, 0.01 * b, mg_km_t, 0.01 * mg_km_t);
   const fs::path mf = Write("m.toml", m);

@@ -254,6 +254,17 @@ TEST_F(Sweep, FigureNamesAreThoseOfSummaryJson) {
   // The same again for the rig's one wheel, under its name (sim/figures.h).
   const std::size_t all_tires = expected.size();
   for (std::size_t k = 0; k < all_tires; ++k) expected.push_back("tire." + expected[k]);
+  // Then the abrasion figures (sim/abrasion.h), the vehicle's and the wheel's, in the order of
+  // kSweepAbrasionFigures: the rig's load gives the per-tonne ones (test_mass_t for the
+  // vehicle, test_load_t for the tire), the wear the life; the EMEP factor is the vehicle's.
+  for (const auto f : io::kSweepAbrasionFigures) {
+    if (f != "test_load_t") expected.push_back("abrasion_figures." + std::string(f));
+  }
+  for (const auto f : io::kSweepAbrasionFigures) {
+    if (f == "test_mass_t" || f == "mean_speed_kmh") continue;
+    if (f.starts_with("emep_")) continue;
+    expected.push_back("tire.abrasion_figures." + std::string(f));
+  }
   EXPECT_EQ(r.figure_names, expected);
   // Projection to 1 km of a 0.2 km cycle: about five times the cycle's mass.
   EXPECT_NEAR(Fig(r.cases[0], "projection.mass_loss_g"), 5.0 * Fig(r.cases[0], "total.mass_loss_g"),

@@ -126,10 +126,10 @@ TEST(Abrasion, PerTonneOnlyWhereLoadsAreKnown) {
     return std::any_of(figures.begin(), figures.end(),
                        [&](const auto& f) { return f.first == name; });
   };
-  EXPECT_TRUE(has("abrasion.mg_per_km"));
-  EXPECT_TRUE(has("front_left.abrasion.mg_per_km"));
-  EXPECT_FALSE(has("abrasion.mg_per_km_per_t"));
-  EXPECT_FALSE(has("front_left.abrasion.mg_per_km_per_t"));
+  EXPECT_TRUE(has("abrasion_figures.mg_per_km"));
+  EXPECT_TRUE(has("front_left.abrasion_figures.mg_per_km"));
+  EXPECT_FALSE(has("abrasion_figures.mg_per_km_per_t"));
+  EXPECT_FALSE(has("front_left.abrasion_figures.mg_per_km_per_t"));
   // A single-wheel rig's load (drum, flat track): 4 wheels of 3000 N here, so the vehicle's
   // test mass is 4 x 3000 / g.
   r.abrasion_setup.rig_load = 3000.0;
@@ -148,12 +148,12 @@ TEST(Abrasion, FiguresCarryTheUnits) {
     ADD_FAILURE() << "no figure " << name;
     return 0.0;
   };
-  EXPECT_NEAR(value("abrasion.mass_loss_g"), 5.0, 1e-12);
-  EXPECT_NEAR(value("abrasion.distance_km"), 10.0, 1e-12);
-  EXPECT_NEAR(value("abrasion.test_mass_t"), 1.5, 1e-12);
-  EXPECT_NEAR(value("rear_right.abrasion.mass_loss_g"), 2.0, 1e-12);
-  EXPECT_NEAR(value("rear_right.abrasion.test_load_t"), 3.3 / 9.80665, 1e-12);
-  EXPECT_NEAR(value("abrasion.emep_tsp_mg_per_km"), 12.79292, 1e-9);
+  EXPECT_NEAR(value("abrasion_figures.mass_loss_g"), 5.0, 1e-12);
+  EXPECT_NEAR(value("abrasion_figures.distance_km"), 10.0, 1e-12);
+  EXPECT_NEAR(value("abrasion_figures.test_mass_t"), 1.5, 1e-12);
+  EXPECT_NEAR(value("rear_right.abrasion_figures.mass_loss_g"), 2.0, 1e-12);
+  EXPECT_NEAR(value("rear_right.abrasion_figures.test_load_t"), 3.3 / 9.80665, 1e-12);
+  EXPECT_NEAR(value("abrasion_figures.emep_tsp_mg_per_km"), 12.79292, 1e-9);
 }
 
 TEST(Abrasion, NoWearGivesNoLife) {
