@@ -225,6 +225,11 @@ int FitTireCommand(const std::string& tir_path, double pressure_kpa, double trea
 /// (jobs/tir_export.h).
 int ExportTirCommand(const std::string& scenario_path, const std::string& output_path,
                      double load_n, double pressure_kpa, double temperature_c, double speed_kmh) {
+  // A folder as --output is refused before the fit runs (the write would fail after it).
+  if (std::filesystem::is_directory(output_path)) {
+    throw common::InputError(output_path, 0, "--output",
+                             "is a folder; expected the path of the .tir file to write");
+  }
   const sim::Scenario s = io::ReadScenarioFile(scenario_path);
   jobs::TirExportOptions options;
   options.nominal_load = load_n;

@@ -5,7 +5,7 @@
 //   - the Magic Formula of the file (tire/magic_formula.h) gives the brush's K_x, K_y and peaks
 //     D_x, D_y within 5 % at each fitted load (issue 9's criterion for a fitted tire, the
 //     criterion fit-tire meets the other way round), and its pure-slip curves within an RMS of
-//     5 % of the peak;
+//     5 % of the peak (M_z0 10 %);
 //   - round trip: fit-tire (jobs/tire_fit.h) on the written file gives a brush tire whose K_x,
 //     K_y and peaks are within 10 % of the original scenario's (two fits of 5 % each compose to
 //     1.05^2 - 1 = 10.25 %);
@@ -147,6 +147,9 @@ TEST(TirExport, MagicFormulaOfTheFileReproducesTheBrush) {
     EXPECT_NEAR(p.dy_brush / b.dy, 1.0, 2e-3);  // its alpha grid is 0.5 deg, this one 0.1 deg
     EXPECT_LT(p.fx_rms, kCurveRms);
     EXPECT_LT(p.fy_rms, kCurveRms);
+    // M_z0 by the pneumatic trail alone (M_zr = 0): within an RMS of 10 % of the brush's peak
+    // moment, twice the forces' bound (the MF trail shape 4.E33 is less flexible).
+    EXPECT_LT(p.mz_rms, 2.0 * kCurveRms);
   }
 }
 
@@ -224,6 +227,11 @@ TEST_F(TirExportCli, AMissingScenarioOrOutputIsRefused) {
       Tirewear("export-tir " + kScenario + " --output x.tir --load-n -5", dir_.string());
   EXPECT_EQ(bad_load.status, 2) << bad_load.output;
   EXPECT_THAT(bad_load.output, HasSubstr("--load-n"));
+  // A folder as --output: exit 2 naming it and the option, before any fit.
+  const Outcome folder =
+      Tirewear("export-tir " + kScenario + " --output " + dir_.string() + " --load-n 4000");
+  EXPECT_EQ(folder.status, 2) << folder.output;
+  EXPECT_THAT(folder.output, HasSubstr(dir_.string() + ": key '--output': is a folder"));
 }
 
 }  // namespace
