@@ -189,6 +189,21 @@ std::string SummaryJson(const RunResult& r) {
   }
   if (r.multi_axle.enabled) root["lateral_wear"] = MultiAxleJson(r.multi_axle);
   root["abrasion_figures"] = AbrasionJson(r);
+  if (r.car.enabled) {
+    // The car and its driver (sim/rigs/car_rig.h): test mass, static wheel loads, tracking.
+    nlohmann::ordered_json car;
+    car["mass_kg"] = r.car.mass;
+    nlohmann::ordered_json loads = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < r.car.static_load.size() && i < r.tires.size(); ++i) {
+      loads[r.tires[i].name] = r.car.static_load[i];
+    }
+    car["static_load_n"] = loads;
+    car["speed_rms_error_kmh"] = r.car.speed_rms_error * 3.6;
+    car["max_speed_error_kmh"] = r.car.max_speed_error * 3.6;
+    car["lateral_rms_error_m"] = r.car.lateral_rms_error;
+    car["max_lateral_error_m"] = r.car.max_lateral_error;
+    root["car"] = car;
+  }
   {
     // Always present: reached = false when the tread lasted the run (sim/runner.h EndOfLife).
     const sim::EndOfLife& e = r.end_of_life;

@@ -95,6 +95,16 @@ TEST(PassengerCarR117, CalibratedCompoundGivesTheReviewMeanOf110MgPerKm) {
   EXPECT_NEAR(Figure(R117Run(), "total.mg_per_km"), 110.0, 1.1);
 }
 
+// Checked on a figure it was not fitted to: the same review gives 68 mg/km/t beside its 110 mg/km
+// per vehicle (Giechaskiel et al., Sustainability 2024, 16, 522); the calibration fixed only the
+// latter. The car's mg/km over its test mass (the review's normalisation; the test mass set from
+// R117's load condition, not fitted) is compared with 68 within 10 %.
+TEST(PassengerCarR117, PerTonneFigureAgainstTheReviewsSixtyEight) {
+  const double per_tonne = Figure(R117Run(), "abrasion_figures.mg_per_km_per_t");
+  RecordProperty("mg_per_km_per_t", std::to_string(per_tonne));
+  EXPECT_NEAR(per_tonne, 68.0, 6.8);
+}
+
 // Mirror symmetry: the car is symmetric (zero toe and camber, equal left and right), so the
 // same route with its curvature mirrored wears the left tires as the original wears the right
 // ones. Checked on the GPS track (curves both ways and a hill), mirrored by negating curvature.
