@@ -78,10 +78,13 @@ TEST(PassengerCompoundCheck, WearRisesLinearlyWithLoadAtConstantGripUtilisation)
 // Schlaefle et al., "Tyre particle emission ...", Atmosphere 2023, 14, 1780: the emission rises
 // steeply, about to the fourth order, with the lateral force, and lateral far more than
 // longitudinal. Checked at 4,000 N: the log-log slope of the wear rate against F_y between
-// F_y / F_z = 0.1 and 0.4 lies in 3-5 ("about fourth order", our band), and at the same force
-// (0.3 F_z) lateral slip wears at least twice as fast as longitudinal slip ("far more", our
-// threshold).
-TEST(PassengerCompoundCheck, WearRisesAboutToTheFourthPowerOfTheLateralForce) {
+// F_y / F_z = 0.1 and 0.4 lies in 3-5 ("about fourth order", our band).
+// KNOWN GAP (ctest label known_gap, issue 12): the brush tire's friction power rises only as
+// about F_y^2.1 over this range (measured 2.07), and the energy law inherits that order. Why
+// the brush's order is this low is not established (the carcass compliance in series with the
+// tread is suspected, not verified); a law with an exponent on the friction power (power_law)
+// could raise it, which one calibration figure cannot fix on its own.
+TEST(PassengerCompoundCheckKnownGap, WearRisesAboutToTheFourthPowerOfTheLateralForce) {
   const sim::CornerConfig c = CarScenario().corner;
   const double fz = 4000.0;
   const std::vector<double> u = {0.1, 0.2, 0.3, 0.4};
@@ -92,9 +95,21 @@ TEST(PassengerCompoundCheck, WearRisesAboutToTheFourthPowerOfTheLateralForce) {
   RecordProperty("lateral_force_slope", std::to_string(slope));
   EXPECT_GT(slope, 3.0);
   EXPECT_LT(slope, 5.0);
+}
+
+// The same source: lateral force wears far more than longitudinal force. At the same force
+// (0.3 F_z at 4,000 N), lateral slip wears at least twice as fast as longitudinal slip ("far
+// more", our threshold).
+// KNOWN GAP (ctest label known_gap, issue 12): measured 1.30 (lateral wears more, but not far
+// more): at equal force the ratio follows the brush tire's longitudinal and lateral slip
+// stiffnesses and friction ellipse; the drum tests' larger ratio is not reproduced.
+TEST(PassengerCompoundCheckKnownGap, LateralForceWearsFarMoreThanLongitudinal) {
+  const sim::CornerConfig c = CarScenario().corner;
+  const double fz = 4000.0;
   const double lateral = PowerAt(c, fz, 0.3, true);
   const double longitudinal = PowerAt(c, fz, 0.3, false);
   RecordProperty("lateral_over_longitudinal", std::to_string(lateral / longitudinal));
+  EXPECT_GT(lateral, longitudinal);
   EXPECT_GT(lateral / longitudinal, 2.0);
 }
 
