@@ -50,6 +50,11 @@ PhaseInputs BuildPhaseInputs(const Scenario& s, const PhaseConfig& p, bool needs
     in.drive_torque = channel("drive_torque");
   }
   const std::string key = "phase '" + p.name + "'";
+  if (s.rig.type == RigType::kCar && !p.route) {
+    throw common::InputError(s.source, 0, key,
+                             "a car phase needs a route (drive cycle, route file, GPS track or "
+                             "generator)");
+  }
   if (s.rig.type == RigType::kFlatTrack) {
     // Torque or slip (docs/wheel_dynamics.md): the phase's own inputs (its keys and trace
     // columns) replace the rig's; within one level only one of the two may be given.

@@ -86,8 +86,10 @@ DriverCommand Driver::Command(const road::Route& route, double t, double dt,
 
   // Longitudinal.
   const double theta_g = std::atan(c.grade);
-  if (c.target_speed <= p.stop_speed && route.SpeedAt(t + dt) <= p.stop_speed &&
-      u <= p.stop_speed) {
+  if (!p.speed_control) {
+    c.torque = 0.0;
+  } else if (c.target_speed <= p.stop_speed && route.SpeedAt(t + dt) <= p.stop_speed &&
+             u <= p.stop_speed) {
     c.hold = true;
     c.torque = -p.hold_torque;
   } else {

@@ -71,6 +71,9 @@ struct DriverParams {
   /// K_us, understeer gradient the feed-forward uses [rad/(m/s^2)]; NaN = the car's (see the
   /// header comment).
   double understeer_gradient = std::numeric_limits<double>::quiet_NaN();
+  /// false: a coast-down (SAE J2263 style): no drive or brake torque at all, the route's speed
+  /// only sets the start speed; the steering works as ever.
+  bool speed_control = true;
   /// Largest road-wheel steer angle [rad], > 0. ESTIMATE (C-segment lock ~ 35 deg).
   double max_steer = 35.0 * 3.14159265358979323846 / 180.0;
   /// Throws std::invalid_argument naming the first field out of range.

@@ -219,15 +219,26 @@ void PassengerCar::Kinematics(const CarState& s, const CarInputs& in,
   }
 }
 
+CarState PassengerCar::Predict(const CarState& state, double dt) const {
+  CarState p = state;
+  p.u = std::max(0.0, state.u + dt * (state.ax + state.v * state.r));
+  p.v = state.v + dt * (state.ay - state.u * state.r);
+  p.r = state.r + dt * state.yaw_acceleration;
+  if (p.u == 0.0) p.v = p.r = 0.0;
+  return p;
+}
+
 CarStep PassengerCar::Advance(double dt, const CarInputs& in,
                               const std::array<WheelForce, kCarWheels>& forces,
-                              CarState* state) const {
+                              const CarState& at_state, CarState* state) const {
   if (!(dt > 0) || !std::isfinite(dt)) {
     throw std::invalid_argument(fmt::format("PassengerCar::Advance: dt must be > 0 s, got {}", dt));
   }
   const CarParams& p = params_;
-  CarState& s = *state;
-  const CarState s0 = s;
+  const CarState start = *state;
+  // The forces, their Jacobian and f are taken at `at` (u, v, r of the prediction).
+  const CarState at = at_state;
+  const CarState& s = at;
   const std::array<double, kCarWheels> heading = {in.steer - p.front_toe, in.steer + p.front_toe,
                                                   -p.rear_toe, p.rear_toe};
   // Body forces and the linear tire's Jacobian d(F_X, F_Y, N)/d(u, v, r) = -sum G^T R D R^T G
@@ -279,41 +290,44 @@ CarStep PassengerCar::Advance(double dt, const CarInputs& in,
   jac[0][2] += s.v;
   jac[1][0] -= s.r;
   jac[1][2] -= s.u;
-  // Linearly implicit Euler: (I - dt J) dz = dt f.
+  // One Newton step of backward Euler from `at`: (I - dt J) dz = z_n - z_at + dt f(z_at).
   double a[3][3], rhs[3], dz[3];
+  const double z0[3] = {start.u - at.u, start.v - at.v, start.r - at.r};
   for (int r = 0; r < 3; ++r) {
     for (int q = 0; q < 3; ++q) a[r][q] = (r == q ? 1.0 : 0.0) - dt * jac[r][q];
-    rhs[r] = dt * f[r];
+    rhs[r] = z0[r] + dt * f[r];
   }
   Solve3(a, rhs, dz);
-  s.u = std::max(0.0, s0.u + dz[0]);
-  s.v = s0.v + dz[1];
-  s.r = s0.r + dz[2];
-  if (s.u == 0.0) {
+  CarState& e = *state;
+  e.u = std::max(0.0, at.u + dz[0]);
+  e.v = at.v + dz[1];
+  e.r = at.r + dz[2];
+  if (e.u == 0.0) {
     // Stopped: no lateral creep either (the rig stands the car).
-    s.v = 0.0;
-    s.r = 0.0;
+    e.v = 0.0;
+    e.r = 0.0;
   }
-  const double um = 0.5 * (s0.u + s.u), vm = 0.5 * (s0.v + s.v), rm = 0.5 * (s0.r + s.r);
-  out.ax = (s.u - s0.u) / dt - vm * rm;
-  out.ay = (s.v - s0.v) / dt + um * rm;
-  s.ax = out.ax;
-  s.ay = out.ay;
+  const double um = 0.5 * (start.u + e.u), vm = 0.5 * (start.v + e.v), rm = 0.5 * (start.r + e.r);
+  out.ax = (e.u - start.u) / dt - vm * rm;
+  out.ay = (e.v - start.v) / dt + um * rm;
+  e.ax = out.ax;
+  e.ay = out.ay;
+  e.yaw_acceleration = (e.r - start.r) / dt;
   // Roll and pitch, forced by the step's accelerations (trapezoidal rule).
   const double ms = p.sprung_mass();
   const double hp = roll_arm_, hs = sprung_cg_height_;
   OscillatorStep(dt, p.roll_inertia + ms * hp * hp,
                  p.front_roll_stiffness + p.rear_roll_stiffness - ms * kG * hp,
-                 p.front_roll_damping + p.rear_roll_damping, ms * out.ay * hp, &s.roll,
-                 &s.roll_rate);
+                 p.front_roll_damping + p.rear_roll_damping, ms * out.ay * hp, &e.roll,
+                 &e.roll_rate);
   const double fx = out.ax + kG * std::sin(theta_g);
   OscillatorStep(dt, p.pitch_inertia + ms * hs * hs, p.pitch_stiffness - ms * kG * hs,
-                 p.pitch_damping, -ms * fx * hs, &s.pitch, &s.pitch_rate);
+                 p.pitch_damping, -ms * fx * hs, &e.pitch, &e.pitch_rate);
   // Pose (explicit midpoint).
-  const double psi = s0.heading + 0.5 * dt * rm;
-  s.x += dt * (um * std::cos(psi) - vm * std::sin(psi));
-  s.y += dt * (um * std::sin(psi) + vm * std::cos(psi));
-  s.heading = s0.heading + dt * rm;
+  const double psi = start.heading + 0.5 * dt * rm;
+  e.x = start.x + dt * (um * std::cos(psi) - vm * std::sin(psi));
+  e.y = start.y + dt * (um * std::sin(psi) + vm * std::cos(psi));
+  e.heading = start.heading + dt * rm;
   return out;
 }
 

@@ -183,17 +183,18 @@ struct CarParams {
 
 /// Motion state (see the header comment).
 struct CarState {
-  double u = 0.0;           ///< forward speed of the CG [m/s], >= 0
-  double v = 0.0;           ///< lateral speed of the CG [m/s]
-  double r = 0.0;           ///< yaw rate [rad/s]
-  double roll = 0.0;        ///< phi [rad]
-  double roll_rate = 0.0;   ///< [rad/s]
-  double pitch = 0.0;       ///< theta [rad], > 0 nose down
-  double pitch_rate = 0.0;  ///< [rad/s]
-  double x = 0.0, y = 0.0;  ///< CG position on the road plane [m]
-  double heading = 0.0;     ///< psi [rad]
-  double ax = 0.0;          ///< a_x of the last step [m/s^2] (load transfer of the next)
-  double ay = 0.0;          ///< a_y of the last step [m/s^2]
+  double u = 0.0;                 ///< forward speed of the CG [m/s], >= 0
+  double v = 0.0;                 ///< lateral speed of the CG [m/s]
+  double r = 0.0;                 ///< yaw rate [rad/s]
+  double roll = 0.0;              ///< phi [rad]
+  double roll_rate = 0.0;         ///< [rad/s]
+  double pitch = 0.0;             ///< theta [rad], > 0 nose down
+  double pitch_rate = 0.0;        ///< [rad/s]
+  double x = 0.0, y = 0.0;        ///< CG position on the road plane [m]
+  double heading = 0.0;           ///< psi [rad]
+  double ax = 0.0;                ///< a_x of the last step [m/s^2] (load transfer of the next)
+  double ay = 0.0;                ///< a_y of the last step [m/s^2]
+  double yaw_acceleration = 0.0;  ///< dr/dt of the last step [rad/s^2] (Predict)
 };
 
 /// The car's inputs over a step.
@@ -259,7 +260,22 @@ class PassengerCar {
   /// Advances the state by dt [s] > 0 under the wheels' forces (taken at the step start, as
   /// from Kinematics at `state`): the integration of the header comment. u is held >= 0.
   CarStep Advance(double dt, const CarInputs& inputs,
-                  const std::array<WheelForce, kCarWheels>& forces, CarState* state) const;
+                  const std::array<WheelForce, kCarWheels>& forces, CarState* state) const {
+    return Advance(dt, inputs, forces, *state, state);
+  }
+  /// The same with the forces taken at `at` (u, v, r of a predicted step end, Predict; the
+  /// other fields as *state): one Newton step of backward Euler from `at`,
+  ///   (I - dt J)(z_{n+1} - z_at) = z_n - z_at + dt f(z_at),   z = (u, v, r),
+  /// which for the rig's wheels (each turned by backward Euler at the predicted speed) keeps
+  /// the force the wheel feels and the force the body gets equal up to C_kappa (z_{n+1} -
+  /// z_at)/V_x (at the step start they would differ by C_kappa a_x dt / V_x: with C_kappa ~
+  /// 100 kN and a_x dt / V_x ~ 2e-4 a 20 N leak per wheel, a coast-down 5 % off).
+  CarStep Advance(double dt, const CarInputs& inputs,
+                  const std::array<WheelForce, kCarWheels>& forces, const CarState& at,
+                  CarState* state) const;
+  /// u, v, r at the end of a step of dt [s] extrapolated with the last step's accelerations
+  /// (state.ax, ay, yaw_acceleration); the other fields as given. u is held >= 0.
+  CarState Predict(const CarState& state, double dt) const;
   /// Steady roll angle at lateral acceleration a_y [rad] (header comment).
   double SteadyRoll(double ay) const;
   /// Steady pitch angle at specific force f_x [rad].

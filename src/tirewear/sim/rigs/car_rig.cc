@@ -195,7 +195,9 @@ void CarRig::BeginPhase(const StepContext& c, std::span<WheelCorner>) {
 
 void CarRig::Kinematics(const StepContext& c, std::span<WheelCorner>) {
   command_ = driver_->Command(*route_, c.t0, c.dt, state_);
-  car_.Kinematics(state_, vehicle::CarInputs{command_.steer, command_.grade}, &kin_);
+  // The wheels see the car at its predicted step end (PassengerCar::Advance with `at`).
+  predicted_ = car_.Predict(state_, c.dt);
+  car_.Kinematics(predicted_, vehicle::CarInputs{command_.steer, command_.grade}, &kin_);
   bool limited = false;
   torque_ = car_.SplitTorque(command_.torque, state_.u, radius0_, &limited);
   if (limited) ++limited_steps_;
@@ -246,7 +248,7 @@ void CarRig::TireForces(const StepContext& c, std::span<WheelCorner> corners,
     fx_[k] = f.fx;
     fy_[k] = f.fy;
   }
-  body_ = car_.Advance(c.dt, in, forces, &state_);
+  body_ = car_.Advance(c.dt, in, forces, predicted_, &state_);
   if (!car_rolling_) {
     // Kinematic steering while creeping: no tire side slip (Gillespie ch. 6, low-speed turning).
     const vehicle::CarParams& p = car_.params();

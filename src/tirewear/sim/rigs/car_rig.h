@@ -7,11 +7,13 @@
 // sim/wheel_spin.h. Per step, in the rig order:
 //   1. Kinematics: the driver's command at the step start (signed wheel torque, steer), split
 //      over the wheels (PassengerCar::SplitTorque: layout, torque split, power and torque
-//      limits, brake balance); loads, headings, camber and wheel-centre velocities;
+//      limits, brake balance); loads, headings, camber and wheel-centre velocities at the
+//      step end predicted from the last step's accelerations (PassengerCar::Predict);
 //   2. TireForces: each rolling wheel's backward-Euler spin step (WheelSpin::Advance) at its
 //      load, camber, speed along its heading and slip angle: F_x and F_y of the tire at
-//      combined slip; then the body's step (PassengerCar::Advance, linearly implicit with the
-//      tires' small-slip stiffnesses, measured once per corner at SetUp and scaled with load);
+//      combined slip; then the body's step (PassengerCar::Advance: one Newton step of backward
+//      Euler from the prediction, with the tires' small-slip stiffnesses, measured once per
+//      corner at SetUp and scaled with load, as its Jacobian);
 //   3. Integrate: each corner's heat and wear over the step at the step's slip (the spin leaves
 //      it evaluated there), the driver's path frame and integrals, the tracking errors.
 // Standstill and drive-off: while the car is below sim::kMinRollingSpeed (0.5 m/s, sim/rig.h)
@@ -92,7 +94,7 @@ class CarRig final : public Rig {
   double radius0_ = 0.3;  // R_e at the static loads (mean of the four) [m]
   const road::Route* route_ = nullptr;
 
-  vehicle::CarState state_, start_;
+  vehicle::CarState state_, start_, predicted_;
   vehicle::DriverCommand command_;
   vehicle::CarStep body_;
   std::array<vehicle::WheelKinematics, vehicle::kCarWheels> kin_{};
