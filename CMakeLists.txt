@@ -182,6 +182,7 @@ if(TIREWEAR_BUILD_BENCH)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE tirewear_core benchmark::benchmark tirewear_warnings)
-    target_compile_definitions(${name} PRIVATE TIREWEAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_definitions(${name} PRIVATE TIREWEAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      TIREWEAR_DEFAULT_DATA_DIR="${TIREWEAR_DATA_DIR}")
   endforeach()
 endif()

@@ -106,11 +106,20 @@ TEST(CarRigUnit, FollowsAStopAndGoTraceAndStandsThroughTheStop) {
   for (double f : r.car.static_load) sum += f;
   EXPECT_NEAR(sum, r.car.mass * kG, 1e-9 * sum);
   EXPECT_GT(r.total.distance, 0.0);
+  // A car symmetric about its x-z plane on a straight route wears left and right alike
+  // (mirror symmetry; the static camber is mirrored, ISO +c left, -c right).
+  ASSERT_EQ(r.tires.size(), 4u);
+  for (std::size_t axle : {0u, 2u}) {
+    const double left = r.tires[axle].total.mass_loss, right = r.tires[axle + 1].total.mass_loss;
+    EXPECT_GT(left, 0.0);
+    EXPECT_NEAR(left, right, 1e-9 * left) << "axle " << axle / 2;
+  }
 }
 
-TEST(CarRigUnit, FollowsTheWltcWithin2KmhRms) {
-  const std::string path = common::DataFile("cycles/wltc_class3b.csv", TIREWEAR_DEFAULT_DATA_DIR);
-  if (path.empty()) GTEST_SKIP() << "cycles/wltc_class3b.csv not in the data directory";
+/// A drive cycle of the data directory (time_s,speed_kmh), or nullptr when absent.
+std::shared_ptr<road::Route> Cycle(const std::string& file) {
+  const std::string path = common::DataFile("cycles/" + file, TIREWEAR_DEFAULT_DATA_DIR);
+  if (path.empty()) return nullptr;
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // time_s,speed_kmh
@@ -124,15 +133,38 @@ TEST(CarRigUnit, FollowsTheWltcWithin2KmhRms) {
       v.push_back(b);
     }
   }
-  ASSERT_GT(t.size(), 1000u);
-  const Scenario s = CarScenario(SpeedRoute(t, v));
-  const RunResult r = RunScenario(s);
+  return SpeedRoute(t, v);
+}
+
+TEST(CarRigUnit, FollowsTheWltcWithin2KmhRms) {
+  const auto route = Cycle("wltc_class3b.csv");
+  if (!route) GTEST_SKIP() << "cycles/wltc_class3b.csv not in the data directory";
+  ASSERT_GT(route->time.size(), 1000u);
+  const Scenario s = CarScenario(route);
+  CarRig rig(s.rig.car, s.corner, s.simulation);
+  const RunResult r = Simulate(s, rig);
   EXPECT_TRUE(AllFinite(r));
   EXPECT_LT(r.car.speed_rms_error, 2.0 * kKmh);
+  // The default car reaches every WLTC acceleration: no step is cut by a power, torque or
+  // brake limit.
+  EXPECT_EQ(rig.limited_steps(), 0);
   RecordProperty("wltc_speed_rms_kmh", std::to_string(r.car.speed_rms_error * 3.6));
   RecordProperty("wltc_speed_max_kmh", std::to_string(r.car.max_speed_error * 3.6));
   // The WLTC's 23.27 km (UN GTR 15 class 3b): the car covers it.
   EXPECT_NEAR(r.total.distance, 23266.0, 0.01 * 23266.0);
+}
+
+TEST(CarRigUnit, RunsTheUs06ReportingWhereItsLimitsCut) {
+  const auto route = Cycle("us06.csv");
+  if (!route) GTEST_SKIP() << "cycles/us06.csv not in the data directory";
+  const Scenario s = CarScenario(route);
+  CarRig rig(s.rig.car, s.corner, s.simulation);
+  const RunResult r = Simulate(s, rig);
+  EXPECT_TRUE(AllFinite(r));
+  // US06 (EPA, up to 3.8 m/s^2) may ask for more than 92 kW: reported, not asserted.
+  RecordProperty("us06_speed_rms_kmh", std::to_string(r.car.speed_rms_error * 3.6));
+  RecordProperty("us06_speed_max_kmh", std::to_string(r.car.max_speed_error * 3.6));
+  RecordProperty("us06_limited_steps", std::to_string(rig.limited_steps()));
 }
 
 /// A circle of radius R entered from a straight through a curvature ramp, at constant speed.
