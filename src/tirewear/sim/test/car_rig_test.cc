@@ -250,6 +250,46 @@ TEST(CarRigUnit, CoastDownMatchesTheRoadLoadEquation) {
   }
 }
 
+TEST(CarRigUnit, StaysStableAndOnTrackAtTheDefaultTenthOfASecondStep) {
+  // The integration is stable at any step (passenger_car.h): at the scenarios' default 0.1 s
+  // the stop-and-go trace and a circle entry are still followed (within 2 km/h; 0.1 m).
+  auto route = SpeedRoute({0, 2, 12, 22, 30, 36, 44, 80}, {0, 0, 50, 50, 0, 0, 30, 30});
+  route->distance = {0.0, 150.0, 180.0, 1000.0};
+  route->curvature = {0.0, 0.0, 1.0 / 60.0, 1.0 / 60.0};
+  route->grade = {0.0, 0.0, 0.0, 0.0};
+  for (double dt : {0.05, 0.1}) {
+    const RunResult r = RunScenario(CarScenario(route, dt));
+    EXPECT_TRUE(AllFinite(r)) << "dt " << dt;
+    EXPECT_LT(r.car.speed_rms_error, 2.0 * kKmh) << "dt " << dt;
+    const std::vector<double> t = Column(r, "time_s"), ey = Column(r, "lateral_offset_m");
+    EXPECT_LT(std::abs(ey.back()), 0.1) << "dt " << dt;
+    RecordProperty(dt == 0.1 ? "dt100ms_rms_kmh" : "dt50ms_rms_kmh",
+                   std::to_string(r.car.speed_rms_error * 3.6));
+  }
+}
+
+TEST(CarRigUnit, APanicStopAndAFullThrottleStartStayFinite) {
+  // 100 -> 0 km/h asked in 1 s (28 m/s^2, beyond mu g = 9.8 m/s^2 of the mu = 1 tires): the
+  // brakes lock wheels (saturated steps) and the car stops; then 0 -> 100 km/h asked in 2 s:
+  // the driven wheels spin up against the power limit. Nothing may go non-finite, and the car
+  // cannot decelerate faster than friction allows (mu g, Coulomb).
+  auto route = SpeedRoute({0, 5, 6, 12, 14, 30}, {100, 100, 0, 0, 100, 100});
+  const Scenario s = CarScenario(route, 0.01);
+  CarRig rig(s.rig.car, s.corner, s.simulation);
+  const RunResult r = Simulate(s, rig);
+  EXPECT_TRUE(AllFinite(r));
+  EXPECT_GT(r.total.saturated_steps, 0);
+  EXPECT_GT(rig.limited_steps(), 0);
+  const std::vector<double> t = Column(r, "time_s"), v = Column(r, "speed_kmh"),
+                            ax = Column(r, "ax_ms2");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_GE(ax[i], -1.0 * kG * 1.02) << "t = " << t[i];  // 2 %: the tires' mu = 1 and pitch
+    if (t[i] > 10.0 && t[i] < 12.0) {
+      EXPECT_EQ(v[i], 0.0) << "t = " << t[i];
+    }
+  }
+}
+
 TEST(CarRigUnit, TwoRunsAreByteIdentical) {
   auto route = SpeedRoute({0, 2, 12, 22, 30, 36}, {0, 0, 50, 50, 0, 0});
   route->distance = {0.0, 50.0, 80.0, 400.0};
