@@ -205,6 +205,9 @@ TEST(CarRigUnit, SteadyCorneringSteerMatchesTheBicycleModelOnBrushTires) {
   const double expect = l / radius + k * u * u / radius;
   const std::vector<double> steer = Column(r, "road_wheel_angle_deg");
   EXPECT_NEAR(steer.back() * common::kDegToRad, expect, 0.03 * expect);
+  RecordProperty("k_us_rad_per_ms2", std::to_string(k));
+  RecordProperty("c_alpha_per_load_front", std::to_string(rig.cornering_stiffness_per_load()[0]));
+  RecordProperty("c_kappa_per_load_front", std::to_string(rig.slip_stiffness_per_load()[0]));
   RecordProperty("steer_error_pct",
                  std::to_string(100.0 * (steer.back() * common::kDegToRad / expect - 1.0)));
 }

@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "tirewear/common/units.h"
 
@@ -112,6 +113,10 @@ TEST(PassengerCarUnit, SteadyCorneringMatchesTheBicycleModelYawGainAndUndersteer
     const double k_meas = (delta - l * s.r / s.u) * kG / (s.u * s.r);
     EXPECT_NEAR(k_meas, k_us, 0.02 * k_us) << "a_y = " << ay;
     EXPECT_NEAR(s.ay, ay, 0.01 * ay);
+    RecordProperty("gain_error_pct_ay" + std::to_string(static_cast<int>(ay)),
+                   std::to_string(100.0 * (s.r / delta / gain - 1.0)));
+    RecordProperty("k_error_pct_ay" + std::to_string(static_cast<int>(ay)),
+                   std::to_string(100.0 * (k_meas / k_us - 1.0)));
   }
 }
 
@@ -133,6 +138,8 @@ TEST(PassengerCarUnit, SteadyLateralLoadTransferMatchesTheMomentBalance) {
     const double df = 0.5 * (loads[1] - loads[0]) * p.front_track;
     const double dr = 0.5 * (loads[3] - loads[2]) * p.rear_track;
     EXPECT_NEAR(df, kf / (kf + kr) * moment, 1e-3 * moment);
+    RecordProperty("lateral_transfer_error_pct_front",
+                   std::to_string(100.0 * (df / (kf / (kf + kr) * moment) - 1.0)));
     EXPECT_NEAR(dr, kr / (kf + kr) * moment, 1e-3 * moment);
     EXPECT_NEAR(loads[0] + loads[1] + loads[2] + loads[3], m * kG, 1e-9 * m * kG);
   }
