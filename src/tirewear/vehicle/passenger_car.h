@@ -157,16 +157,17 @@ struct CarParams {
   /// Largest total brake torque (all four wheels together) [N m], > 0. ESTIMATE: above the
   /// ~ 1.0 g stop of m g R_e = 1,500 x 9.81 x 0.30 ~ 4,400 N m, so that the tires limit.
   double max_brake_torque = 6000.0;
-  /// Static toe of each front wheel [rad] (> 0 toe-in). Default 0 (R117 Annex 10 test vehicles
-  /// are aligned to the manufacturer's nominal; 0 is the symmetric case, ESTIMATE).
+  /// Static toe of each front wheel [rad] (> 0 toe-in). Default 0: UN R117 Annex 10's vehicle
+  /// conditions for the convoy test, toe and camber 0 +/- 0.1 deg (UN R117 Rev. 6 Amend. 2, as
+  /// summarised by Giechaskiel et al., Vehicles 2025, 7(3), 91).
   double front_toe = 0.0;
-  /// Static toe of each rear wheel [rad] (> 0 toe-in). Default 0 (as front_toe).
+  /// Static toe of each rear wheel [rad] (> 0 toe-in). Default 0 (R117, as front_toe).
   double rear_toe = 0.0;
-  /// Static camber of each front wheel [rad] (> 0 top outward). ESTIMATE: -0.5 deg, a
-  /// MacPherson front's usual nominal.
-  double front_camber = -0.5 * 3.14159265358979323846 / 180.0;
-  /// Static camber of each rear wheel [rad] (> 0 top outward). ESTIMATE: -1.3 deg.
-  double rear_camber = -1.3 * 3.14159265358979323846 / 180.0;
+  /// Static camber of each front wheel [rad] (> 0 top outward). Default 0 (R117, as front_toe;
+  /// a road car's nominal is about -0.5 deg front, -1.3 deg rear, ESTIMATE).
+  double front_camber = 0.0;
+  /// Static camber of each rear wheel [rad] (> 0 top outward). Default 0 (R117, as front_toe).
+  double rear_camber = 0.0;
   /// Steering-wheel angle per front road-wheel angle [-], > 0 (the steer channel). ESTIMATE
   /// (C-segment electric power steering ~ 14-16).
   double steering_ratio = 15.0;

@@ -217,11 +217,13 @@ void CarRig::TireForces(const StepContext& c, std::span<WheelCorner> corners,
     const bool lifted = w.load <= kMinLoad;
     if (lifted) outcome->lifted[k] = 1;
     const bool roll = car_rolling_ && !lifted && w.vx >= kMinRollingSpeed;
-    if (roll && !(rolling_[k] && was_rolling)) spin_[k].Reset(w.vx / radius0_);
+    const bool starts = roll && !(rolling_[k] && was_rolling);
     rolling_[k] = roll;
     vehicle::WheelForce& f = forces[k];
     if (roll) {
       corner.Prepare(w.load, w.camber, 0.0);
+      // A wheel that starts rolling starts free rolling: Omega = V_x / R_e.
+      if (starts) spin_[k].Reset(w.vx / corner.effective_radius());
       const double m_rr = corner.RollingMoment(w.vx);
       const SpinStep st =
           spin_[k].Advance(corner, c.dt, w.vx, w.slip_angle,
