@@ -419,6 +419,7 @@ std::string_view KeyDoc(std::string_view section, std::string_view key) {
       {"phase.route_seed", "car, r117: seed of the route generator"},
       {"phase.route_length_km", "car, r117: length of the whole generated route [km]"},
       {"car.file", "car file (TOML, [car], io/vehicle_file.h)"},
+      {"driver.speed_control", "the driver follows the speed trace (false: coasts, no torque)"},
       {"driver.speed_gain_per_s", "speed-error gain k_p [1/s]"},
       {"driver.speed_integral_gain_per_s2", "integral gain on the speed error k_i [1/s^2]"},
       {"driver.speed_integral_limit_ms2", "anti-windup bound on the integral term [m/s^2]"},
@@ -1103,6 +1104,7 @@ void CarFields(A& a, C& c) {
 /// The driver (vehicle/driver.h); defaults there.
 template <class A, class D>
 void DriverFields(A& a, D& d) {
+  a.Flag("speed_control", d.speed_control);  // false: no torque at all (a coast-down)
   a.Num("speed_gain_per_s", d.speed_gain, kOne, Check::kNonNegative);
   a.Num("speed_integral_gain_per_s2", d.speed_integral_gain, kOne, Check::kNonNegative);
   a.Num("speed_integral_limit_ms2", d.speed_integral_limit, kOne, Check::kNonNegative);

@@ -145,7 +145,8 @@ TEST(PassengerCarSymmetry, StraightCycleWearsLeftAndRightAlike) {
   o.record_timeseries = false;
   const sim::RunResult r = sim::RunScenario(s, o);
   for (const std::string axle : {"front", "rear"}) {
-    EXPECT_EQ(Figure(r, axle + "_left.total.mass_loss_g"), Figure(r, axle + "_right.total.mass_loss_g"))
+    EXPECT_EQ(Figure(r, axle + "_left.total.mass_loss_g"),
+              Figure(r, axle + "_right.total.mass_loss_g"))
         << axle;
   }
   // WLTC class 3b: 23.27 km in 1800 s (UN GTR No. 15, Annex 1); the car drives it.
@@ -160,7 +161,7 @@ TEST(PassengerCarGps, BundledTrackGivesBackItsArcCurvature) {
   const road::Route& route = *s.phases.at(0).route;
   // Arc midpoints along the track [m] and their curvature [1/m] (from the generator's pieces:
   // straight, clothoid 30, arc, clothoid 30, ...).
-  const double r60_arc = 3.14159265358979 / 2 * 60.0 - 30.0;   // 64.25 m
+  const double r60_arc = 3.14159265358979 / 2 * 60.0 - 30.0;    // 64.25 m
   const double r100_arc = 3.14159265358979 / 4 * 100.0 - 20.0;  // 58.54 m
   double s0 = 600.0 + 30.0;
   const double m1 = s0 + r60_arc / 2;
