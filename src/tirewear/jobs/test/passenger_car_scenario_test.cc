@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tirewear/common/data_dir.h"
 #include "tirewear/io/scenario_file.h"
+#include "tirewear/io/tir_file.h"
+#include "tirewear/jobs/tir_export.h"
 #include "tirewear/road/r117.h"
 #include "tirewear/sim/figures.h"
 #include "tirewear/sim/runner.h"
@@ -72,8 +76,39 @@ TEST(PassengerCarR117, SimulatedCarReachesTheConvoySpreadsWithinTenPercent) {
     speed[i] = v_kmh[i] / 3.6;
   }
   const road::R117Spread spread = road::ProcessR117(time, speed, ax, ay);
+  RecordProperty("sigma_long", std::to_string(spread.sigma_long));
+  RecordProperty("sigma_lat", std::to_string(spread.sigma_lat));
   EXPECT_NEAR(spread.sigma_long, 0.45, 0.045) << "sigma_long";
   EXPECT_NEAR(spread.sigma_lat, 0.93, 0.093) << "sigma_lat";
+
+  // Per section kind (the phases urban, rural, motorway): R117's ranges for urban-like
+  // (sigma_long 0.45-0.90, sigma_lat 0.40-1.20 m/s^2) and motorway-like sections (0.10-0.45,
+  // 0.15-1.00), the same summary. The filter runs over the whole record.
+  std::vector<double> ends;
+  for (std::size_t i = 1; i < r.timeseries_phase.size(); ++i) {
+    if (r.timeseries_phase[i] != r.timeseries_phase[i - 1]) ends.push_back(time[i]);
+  }
+  ends.push_back(1e300);
+  ASSERT_EQ(ends.size(), 3u);  // urban, rural, motorway
+  const std::vector<road::R117Spread> sections =
+      road::ProcessR117Sections(time, speed, ax, ay, ends);
+  const road::R117Spread& urban = sections[0];
+  const road::R117Spread& motorway = sections[2];
+  RecordProperty("urban", std::to_string(urban.sigma_long) + " " + std::to_string(urban.sigma_lat));
+  RecordProperty("motorway",
+                 std::to_string(motorway.sigma_long) + " " + std::to_string(motorway.sigma_lat));
+  EXPECT_GE(urban.sigma_long, 0.45);
+  EXPECT_LE(urban.sigma_long, 0.90);
+  EXPECT_GE(urban.sigma_lat, 0.40);
+  EXPECT_LE(urban.sigma_lat, 1.20);
+  EXPECT_GE(motorway.sigma_long, 0.10);
+  EXPECT_LE(motorway.sigma_long, 0.45);
+  EXPECT_GE(motorway.sigma_lat, 0.15);
+  EXPECT_LE(motorway.sigma_lat, 1.00);
+  // R117: motorway-like more than 35 % of the distance, urban-like more than 25 %.
+  const double total = Figure(r, "total.distance_km");
+  EXPECT_GT(Figure(r, "motorway.distance_km"), 0.35 * total);
+  EXPECT_GT(Figure(r, "urban.distance_km"), 0.25 * total);
 }
 
 // Mass balance (conservation): the car's loss is the sum of its four tires', in every phase.
@@ -178,6 +213,25 @@ TEST(PassengerCarGps, BundledTrackGivesBackItsArcCurvature) {
   for (const auto& [at, kappa] : arcs) {
     EXPECT_NEAR(route.CurvatureAt(at), kappa, 0.02 * std::abs(kappa)) << "at " << at << " m";
   }
+}
+
+// The car's tire as a .tir the project writes (issue 12 item 1): the committed file is what
+// `tirewear export-tir scenarios/passenger_car_r117_route.toml --load-n 4045` writes now (so it
+// is up to date with the scenario's tire; the export is deterministic), and the project's
+// reader reads it back (so fit-tire applies to it).
+TEST(PassengerCarTire, CommittedTirIsTheExportOfTheScenariosTire) {
+  const std::string path =
+      std::string(TIREWEAR_SOURCE_DIR) + "/scenarios/tires/c_segment_205_55_r16.tir";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream committed;
+  committed << in.rdbuf();
+  jobs::TirExportOptions o;
+  o.nominal_load = 4045.0;  // the car's mean static wheel load (4 x 4045 N = 1650 kg x g)
+  const jobs::TirExportResult r = jobs::ExportTir(Bundled("passenger_car_r117_route"), o);
+  EXPECT_EQ(jobs::TirExportText(r, "scenarios/passenger_car_r117_route.toml"), committed.str());
+  const tire::TirParameters tir = io::ReadTirFile(path);
+  EXPECT_NEAR(tir.Get("FNOMIN"), 4045.0, 1e-9);
 }
 
 }  // namespace
