@@ -6,12 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <nlopt.hpp>
 #include <regex>
 #include <stdexcept>
 
 #include "tirewear/common/errors.h"
 #include "tirewear/io/tir_writer.h"
+#include "tirewear/jobs/bobyqa.h"
 #include "tirewear/sim/wheel_corner.h"
 #include "tirewear/tire/brush_tire.h"
 #include "tirewear/tire/magic_formula.h"
@@ -30,37 +30,12 @@ constexpr double kSlidingSlipRatio = 1.0;      // full sliding, for the brush's 
 constexpr double kSlidingBrakeRatio = -0.9;    // braking, likewise
 constexpr double kSlidingSlipAngle = 0.6;      // rad, likewise
 
-// One NLopt stage: the residual sum of squares of x.
-struct Stage {
-  std::function<double(const std::vector<double>&)> f;
-  int evaluations = 0;
-};
+using Stage = BobyqaStage;
 
-double StageObjective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
-  auto* stage = static_cast<Stage*>(data);
-  (void)grad;  // derivative-free
-  ++stage->evaluations;
-  const double v = stage->f(x);
-  return std::isfinite(v) ? v : 1e30;
-}
-
-// BOBYQA inside the bounds from x (returned in x); deterministic.
-void Minimise(Stage& stage, std::vector<double>& x, const std::vector<double>& lo,
-              const std::vector<double>& hi, int max_evaluations) {
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
-  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-  opt.set_lower_bounds(lo);
-  opt.set_upper_bounds(hi);
-  opt.set_min_objective(StageObjective, &stage);
-  opt.set_xtol_rel(1e-10);
-  opt.set_ftol_abs(1e-14);
-  opt.set_maxeval(max_evaluations);
-  double value = 0.0;
-  try {
-    opt.optimize(x, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // As good as rounding allows: keep x.
-  }
+// The stages minimise by BOBYQA (jobs/bobyqa.h).
+int Minimise(Stage& stage, std::vector<double>& x, const std::vector<double>& lo,
+             const std::vector<double>& hi, int max_evaluations) {
+  return MinimiseBobyqa(stage, x, lo, hi, max_evaluations);
 }
 
 double Square(double v) { return v * v; }

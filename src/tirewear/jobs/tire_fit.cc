@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <nlopt.hpp>
 #include <stdexcept>
 
 #include "tirewear/common/errors.h"
+#include "tirewear/jobs/bobyqa.h"
 #include "tirewear/tire/magic_formula.h"
 
 namespace tirewear::jobs {
@@ -22,37 +22,12 @@ constexpr double kSlidingSlipAngle = 0.6;    // rad, full sliding likewise
 constexpr double kDefaultDeflection = 0.08;  // ESTIMATE: deflection at FNOMIN / R0 (see notes)
 constexpr double kTreadDensity = 1150.0;     // kg/m^3. ESTIMATE: filled tread rubber
 
-// The objective of one NLopt stage: residual sum of squares of x.
-struct Stage {
-  std::function<double(const std::vector<double>&)> f;
-  int evaluations = 0;
-};
+using Stage = BobyqaStage;
 
-double StageObjective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
-  auto* stage = static_cast<Stage*>(data);
-  (void)grad;  // derivative-free
-  ++stage->evaluations;
-  const double v = stage->f(x);
-  return std::isfinite(v) ? v : 1e30;
-}
-
-// Minimises with BOBYQA inside the bounds, from x (returned in x). Deterministic.
+// The stages minimise by BOBYQA (jobs/bobyqa.h).
 int Minimise(Stage& stage, std::vector<double>& x, const std::vector<double>& lo,
              const std::vector<double>& hi, int max_evaluations) {
-  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-  opt.set_lower_bounds(lo);
-  opt.set_upper_bounds(hi);
-  opt.set_min_objective(StageObjective, &stage);
-  opt.set_xtol_rel(1e-10);
-  opt.set_ftol_abs(1e-14);
-  opt.set_maxeval(max_evaluations);
-  double value = 0.0;
-  try {
-    opt.optimize(x, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // The optimum is as good as rounding allows: keep x.
-  }
-  return stage.evaluations;
+  return MinimiseBobyqa(stage, x, lo, hi, max_evaluations);
 }
 
 double Square(double v) { return v * v; }
