@@ -80,7 +80,7 @@ TEST(PassengerCompoundCheck, WearRisesLinearlyWithLoadAtConstantGripUtilisation)
 // longitudinal. Checked at 4,000 N: the log-log slope of the wear rate against F_y between
 // F_y / F_z = 0.1 and 0.4 lies in 3-5 ("about fourth order", our band).
 // KNOWN GAP (ctest label known_gap, issue 12): the brush tire's friction power rises only as
-// about F_y^2.1 over this range (measured 2.07), and the energy law inherits that order. Why
+// about F_y^2 over this range (measured 2.05), and the energy law inherits that order. Why
 // the brush's order is this low is not established (the carcass compliance in series with the
 // tread is suspected, not verified); a law with an exponent on the friction power (power_law)
 // could raise it, which one calibration figure cannot fix on its own.
