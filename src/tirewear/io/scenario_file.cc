@@ -1223,6 +1223,23 @@ void PhaseFields(A& a, P& p) {
       a.Num("route_length_km", rs.length, kKm, Check::kPositive);
     }
     if constexpr (A::kReading) {
+      // A route key that the phase's route kind does not read is refused, not ignored.
+      const auto refuse_unless = [&](std::initializer_list<std::string_view> keys, bool reads,
+                                     const char* readers) {
+        for (std::string_view k : keys) {
+          if (!reads && a.Has(k)) {
+            a.Fail(k, fmt::format("not read by route = \"{}\" (only by {}; docs/routes.md)",
+                                  rs.kind, readers));
+          }
+        }
+      };
+      refuse_unless({"route_speed"}, rs.kind == "route_csv", "route_csv");
+      refuse_unless({"route_speed_limit_kmh"}, rs.kind == "gps", "gps");
+      refuse_unless(
+          {"route_max_acceleration_ms2", "route_max_deceleration_ms2", "route_max_lateral_ms2"},
+          planned, "route_csv and gps");
+      refuse_unless({"route_r117_section", "route_seed", "route_length_km"}, rs.kind == "r117",
+                    "r117");
       if (file && rs.file.empty())
         a.Fail("route_file", "route = \"" + rs.kind + "\" needs a route_file");
       if (!file && !rs.file.empty()) {

@@ -110,6 +110,10 @@ TEST(CarScenario, RouteKeysAndSectionsAreChecked) {
               HasSubstr("key 'phase[0].route_file': route = \"gps\" needs a route_file"));
   EXPECT_THAT(ErrorOf(Replace(s, "route = \"gps\"", "route = \"nedc\"")),
               HasSubstr("key 'phase[0].route_file': route = \"nedc\" reads no file"));
+  EXPECT_THAT(ErrorOf(Replace(s, "route = \"gps\"", "route = \"gps\"\nroute_seed = 3")),
+              HasSubstr("key 'phase[0].route_seed': not read by route = \"gps\" (only by r117"));
+  EXPECT_THAT(ErrorOf(Replace(s, "route = \"gps\"", "route = \"gps\"\nroute_speed = \"profile\"")),
+              HasSubstr("key 'phase[0].route_speed': not read by route = \"gps\""));
   EXPECT_THAT(
       ErrorOf(Replace(s, "route_file = \"data/gps_loop.gpx\"", "route_file = \"data/none.gpx\"")),
       HasSubstr("none.gpx"));
