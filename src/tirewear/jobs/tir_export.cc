@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <regex>
 #include <stdexcept>
 
 #include "tirewear/common/errors.h"
@@ -141,14 +141,50 @@ std::pair<double, double> FitPeak(const std::vector<BrushData>& data, double fz0
 // ISO metric size designation "205/55 R16" (also "245/40ZR18"): section width [m], aspect
 // ratio [-] and rim radius [m] (rim diameter in inches / 2); false where the name is none.
 bool ParseSize(const std::string& name, double* width, double* aspect, double* rim_radius) {
-  static const std::regex kSize(R"((\d{3})\s*/\s*(\d{2})\s*[A-Z]{0,2}R\s*(\d{2}))",
-                                std::regex::icase);
-  std::smatch m;
-  if (!std::regex_search(name, m, kSize)) return false;
-  *width = std::stod(m[1].str()) * 1e-3;
-  *aspect = std::stod(m[2].str()) * 1e-2;
-  *rim_radius = std::stod(m[3].str()) * 0.0254 / 2.0;  // 1 in = 0.0254 m exactly
-  return true;
+  // The pattern DDD / DD [letters]R DD (spaces allowed around '/' and before the rim digits,
+  // letters case-insensitive), searched from every position; a hand scan rather than
+  // std::regex, whose GCC 12 instantiation trips -Wmaybe-uninitialized under the sanitizers.
+  const auto digits = [&](std::size_t at, std::size_t n, double* v) {
+    if (at + n > name.size()) return false;
+    double x = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const char c = name[at + k];
+      if (c < '0' || c > '9') return false;
+      x = 10.0 * x + (c - '0');
+    }
+    *v = x;
+    return true;
+  };
+  const auto spaces = [&](std::size_t at) {
+    while (at < name.size() && (name[at] == ' ' || name[at] == '\t')) ++at;
+    return at;
+  };
+  const auto letter = [&](std::size_t at) {
+    return at < name.size() && std::isalpha(static_cast<unsigned char>(name[at])) != 0;
+  };
+  for (std::size_t start = 0; start + 3 <= name.size(); ++start) {
+    double w = 0.0, a = 0.0, rim = 0.0;
+    if (!digits(start, 3, &w)) continue;
+    std::size_t at = spaces(start + 3);
+    if (at >= name.size() || name[at] != '/') continue;
+    at = spaces(at + 1);
+    if (!digits(at, 2, &a)) continue;
+    at = spaces(at + 2);
+    // Up to two letters before the R (ZR, VR, ...): the R is the last letter of the run.
+    std::size_t run = at;
+    while (letter(run) && run - at < 3) ++run;
+    if (run == at || run - at > 3 ||
+        std::toupper(static_cast<unsigned char>(name[run - 1])) != 'R') {
+      continue;
+    }
+    at = spaces(run);
+    if (!digits(at, 2, &rim)) continue;
+    *width = w * 1e-3;
+    *aspect = a * 1e-2;
+    *rim_radius = rim * 0.0254 / 2.0;  // 1 in = 0.0254 m exactly
+    return true;
+  }
+  return false;
 }
 
 // The 1-based line of `key = ...` in [section] of the TOML file at `path` (0 where not found or
