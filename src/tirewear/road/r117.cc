@@ -464,23 +464,18 @@ R117Route GenerateR117Route(const R117Options& options) {
     section.accel_level = accel;
     section.lateral_level = lateral;
     section.spread = spread;
-    // Join: this section's first samples (t = 0 at rest, s = 0 on a straight) coincide with the
-    // end of the previous one, so they are skipped after the first section.
-    const std::size_t first = k == 0 ? 0 : 1;
-    for (std::size_t i = first; i < route.time.size(); ++i) {
-      out.whole.time.push_back(t0 + route.time[i]);
-      out.whole.speed.push_back(route.speed[i]);
-    }
-    for (std::size_t i = first; i < route.distance.size(); ++i) {
-      out.whole.distance.push_back(s0 + route.distance[i]);
-      out.whole.curvature.push_back(route.curvature[i]);
-      out.whole.grade.push_back(route.grade[i]);
-    }
     t0 += route.Duration();
     s0 += route.distance.back();
     section.route = std::move(route);
     out.sections.push_back(std::move(section));
   }
+  // The sections joined end to start (each starts and ends at rest on a straight).
+  std::vector<Route> parts;
+  for (const R117Section& sec : out.sections) parts.push_back(sec.route);
+  const std::string whole_name = out.whole.name, whole_source = out.whole.source;
+  out.whole = JoinRoutes(parts);
+  out.whole.name = whole_name;
+  out.whole.source = whole_source;
   out.whole.Validate();
   out.spread = SpreadOf(out.whole, o);
   return out;

@@ -61,8 +61,9 @@ Route JoinRoutes(const std::vector<Route>& parts) {
       out.time.push_back(t0 + r.time[i]);
       out.speed.push_back(r.speed[i]);
     }
-    const double length =
-        std::max(r.distance.empty() ? 0.0 : r.distance.back(), r.TargetDistanceAt(r.Duration()));
+    // The next part starts where this one's path ends (a part without a path: where its speed
+    // trace ends).
+    const double length = r.distance.empty() ? r.TargetDistanceAt(r.Duration()) : r.distance.back();
     if (r.distance.empty()) {
       // A straight level part: two samples so that the path holds zero over it.
       for (double d : {0.0, length}) {
