@@ -9,6 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TIREWEAR_WERROR "Treat warnings as errors" OFF)
 option(TIREWEAR_BUILD_TESTS "Build unit tests" ON)
 option(TIREWEAR_BUILD_BENCH "Build Google Benchmark programs" ON)
+# The Python module (python/, docs/python.md): pybind11 from Debian's pybind11-dev, built for
+# Debian's interpreter /usr/bin/python3 into build/<preset>/python/tirewear/ (PYTHONPATH). The
+# sanitizer and fuzz presets turn it off (a sanitized module would need the runtime preloaded).
+option(TIREWEAR_PYTHON "Build the Python module tirewear (pybind11)" ON)
 # libFuzzer targets (fuzz/, README "Fuzzing"): needs clang; the preset `fuzz` sets the compiler
 # and compiles every library with -fsanitize=fuzzer-no-link,address,undefined.
 option(TIREWEAR_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -34,6 +38,11 @@ if(TARGET NLopt::nlopt_cxx)
   set(TIREWEAR_NLOPT NLopt::nlopt_cxx)
 else()
   set(TIREWEAR_NLOPT NLopt::nlopt)
+endif()
+
+if(TIREWEAR_PYTHON)
+  # The static libraries go into a shared Python extension: position-independent code.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
 add_library(tirewear_warnings INTERFACE)
@@ -97,6 +106,35 @@ add_executable(tirewear apps/tirewear/main.cc)
 target_include_directories(tirewear PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(tirewear PRIVATE tirewear_jobs CLI11::CLI11 fmt::fmt tirewear_warnings)
 
+if(TIREWEAR_PYTHON)
+  # Debian's interpreter first: python3-numpy, -pandas, -pytest and -distributed install there,
+  # while a python3 earlier on PATH (a virtualenv, pyenv) may lack them.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module")
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  set(TIREWEAR_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  pybind11_add_module(tirewear_python_core MODULE python/core.cc)
+  set_target_properties(tirewear_python_core PROPERTIES OUTPUT_NAME _core
+    LIBRARY_OUTPUT_DIRECTORY ${TIREWEAR_PYTHON_DIR}/tirewear)
+  target_include_directories(tirewear_python_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(tirewear_python_core PRIVATE tirewear_jobs tirewear_warnings)
+  # The package's Python files beside the extension, copied at every build.
+  file(GLOB TIREWEAR_PY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/tirewear/*.py)
+  set(py_copies)
+  foreach(f ${TIREWEAR_PY_FILES})
+    get_filename_component(n ${f} NAME)
+    add_custom_command(OUTPUT ${TIREWEAR_PYTHON_DIR}/tirewear/${n}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${TIREWEAR_PYTHON_DIR}/tirewear/${n}
+      DEPENDS ${f})
+    list(APPEND py_copies ${TIREWEAR_PYTHON_DIR}/tirewear/${n})
+  endforeach()
+  add_custom_target(tirewear_python ALL DEPENDS tirewear_python_core ${py_copies})
+  # The command line hands `sweep --dask` to the module (apps/tirewear/main.cc).
+  target_compile_definitions(tirewear PRIVATE
+    TIREWEAR_PYTHON_EXECUTABLE="${Python_EXECUTABLE}"
+    TIREWEAR_PYTHON_PATH="${TIREWEAR_PYTHON_DIR}")
+endif()
+
 if(TIREWEAR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -139,6 +177,20 @@ if(TIREWEAR_BUILD_TESTS)
       ${CMAKE_SOURCE_DIR}/tests/check_csv_pandas.py $<TARGET_FILE:tirewear>)
     set_tests_properties(csv.pandas_reads_every_csv PROPERTIES LABELS scenario
       SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
+
+  # The Python tests (tests/python/test_*.py, pytest from python3-pytest): one ctest per file,
+  # python.<file stem>, label "scenario" (they run whole scenarios).
+  if(TIREWEAR_PYTHON)
+    file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+    foreach(t ${py_tests})
+      get_filename_component(stem ${t} NAME_WE)
+      string(REGEX REPLACE "^test_" "" stem ${stem})
+      add_test(NAME python.${stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+        -rs ${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(python.${stem} PROPERTIES LABELS scenario TIMEOUT 1800
+        ENVIRONMENT "PYTHONPATH=${TIREWEAR_PYTHON_DIR};TIREWEAR_BINARY=$<TARGET_FILE:tirewear>;TIREWEAR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TIREWEAR_DATA_DIR=${TIREWEAR_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
   endif()
 
   # The package order holds: tire/ cannot include sim/ (the compiler does not find the

@@ -11,7 +11,18 @@ namespace tirewear::common {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, int line, const std::string& key, const std::string& what)
-      : std::runtime_error(Format(file, line, key, what)) {}
+      : std::runtime_error(Format(file, line, key, what)),
+        file_(file),
+        line_(line),
+        key_(key),
+        detail_(what) {}
+
+  /// The parts of the message, for callers that report them apart (the Python module's
+  /// tirewear.InputError carries them as attributes).
+  const std::string& file() const noexcept { return file_; }
+  int line() const noexcept { return line_; }                     ///< 0 when there is none
+  const std::string& key() const noexcept { return key_; }        ///< "" when there is none
+  const std::string& detail() const noexcept { return detail_; }  ///< what was expected
 
   static std::string Format(const std::string& file, int line, const std::string& key,
                             const std::string& what) {
@@ -23,6 +34,12 @@ class InputError : public std::runtime_error {
     s.append(what);
     return s;
   }
+
+ private:
+  std::string file_;
+  int line_ = 0;
+  std::string key_;
+  std::string detail_;
 };
 
 }  // namespace tirewear::common

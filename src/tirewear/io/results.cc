@@ -383,11 +383,18 @@ ResultOptions ResultOptionsFor(const sim::Scenario& s) {
   return o;
 }
 
+std::vector<std::pair<std::string, std::string>> ResultFiles(const RunResult& r,
+                                                             const ResultOptions& options) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (options.timeseries) files.emplace_back("timeseries.csv", TimeseriesCsv(r));
+  files.emplace_back("wear_profile.csv", WearProfileCsv(r));
+  files.emplace_back("summary.json", SummaryJson(r));
+  return files;
+}
+
 void AddResults(const RunResult& r, ResultSet& set, const ResultOptions& options,
                 const std::string& prefix) {
-  if (options.timeseries) set.Add(prefix + "timeseries.csv", TimeseriesCsv(r));
-  set.Add(prefix + "wear_profile.csv", WearProfileCsv(r));
-  set.Add(prefix + "summary.json", SummaryJson(r));
+  for (const auto& [name, text] : ResultFiles(r, options)) set.Add(prefix + name, text);
 }
 
 void WriteResults(const RunResult& r, const std::string& dir, const ResultOptions& options) {

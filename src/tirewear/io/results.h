@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tirewear/io/output_file.h"
@@ -46,6 +47,10 @@ struct ResultOptions {
 };
 /// What the run's [output] asks for: timeseries only when output.timeseries_rate_hz > 0.
 ResultOptions ResultOptionsFor(const sim::Scenario& s);
+/// The result files of a run as (name, contents): timeseries.csv (if asked), wear_profile.csv,
+/// summary.json. AddResults adds these; the Python module returns them.
+std::vector<std::pair<std::string, std::string>> ResultFiles(const RunResult& r,
+                                                             const ResultOptions& options = {});
 /// Adds summary.json, wear_profile.csv and (if asked) timeseries.csv to the set, under
 /// `prefix` (e.g. "case_003/"; "" for the set's top level).
 void AddResults(const RunResult& r, ResultSet& set, const ResultOptions& options = {},

@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <tuple>
+#include <variant>
 
 #include "tirewear/io/errors.h"
 #include "tirewear/io/scenario_file.h"
@@ -97,12 +98,16 @@ std::string Prefix(const std::vector<Component>& comps, std::size_t n) {
 /// Sets `key` to a copy of `value` in `root`. Every section on the way must exist; the last
 /// component may index an existing list ("rubber.hardness_shore_a[0]").
 void SetKey(toml::table& root, const std::vector<Component>& comps, const toml::node& value,
-            const std::string& source, int line, const std::string& key) {
+            const std::string& source, int line, const std::string& key,
+            bool create_sections = false) {
   toml::table* t = &root;
   for (std::size_t i = 0; i + 1 < comps.size(); ++i) {
     const Component& c = comps[i];
     toml::node* n = t->get(c.name);
     const std::string where = Prefix(comps, i + 1);
+    if (n == nullptr && create_sections && !c.index) {
+      n = t->insert_or_assign(c.name, toml::table{}).first->second.as_table();
+    }
     if (n == nullptr) {
       throw InputError(source, line, key,
                        fmt::format("no section [{}] in the scenario (a swept key must name a key "
@@ -553,23 +558,93 @@ std::string SetScenarioKeys(std::string_view text, const std::string& text_sourc
   return Serialize(root);
 }
 
-SweepSpec ReadSweepFile(const std::string& path) {
-  return ParseSweep(ReadScenarioText(path), path);
+std::string SetScenarioValues(std::string_view text, const std::string& text_source,
+                              const std::vector<ScenarioKeySetting>& keys) {
+  toml::table root = ParseToml(text, text_source);
+  for (const ScenarioKeySetting& k : keys) {
+    const std::vector<Component> comps = SplitKey(k.source, k.line, k.key);
+    std::visit(
+        [&](const auto& v) {
+          const toml::value<std::decay_t<decltype(v)>> node(v);
+          SetKey(root, comps, node, k.source, k.line, k.key, /*create_sections=*/true);
+        },
+        k.value);
+  }
+  return Serialize(root);
 }
 
-sim::Scenario ReadRunnableScenario(const std::string& path) {
+std::string SweepText(std::string_view text, const std::string& text_source,
+                      const std::vector<std::pair<std::string, std::vector<ScenarioValue>>>& values,
+                      const std::string& mode, const std::string& figure, const std::string& goal) {
+  toml::table root = ParseToml(text, text_source);
+  root.erase("sweep");
+  toml::table sweep;
+  sweep.insert("mode", mode);
+  sweep.insert("figure", figure);
+  sweep.insert("goal", goal);
+  toml::table vals;
+  for (const auto& [key, list] : values) {
+    toml::array arr;
+    for (const ScenarioValue& v : list) std::visit([&](const auto& x) { arr.push_back(x); }, v);
+    // A quoted key: the dotted name stays one key of [sweep.values].
+    vals.insert(key, std::move(arr));
+  }
+  sweep.insert("values", std::move(vals));
+  root.insert("sweep", std::move(sweep));
+  return Serialize(root);
+}
+
+ScenarioValue ResolvedValue(const sim::Scenario& s, const std::string& key) {
+  const std::string text = WriteScenario(s);
+  const toml::table root = ParseToml(text, s.source);
+  const std::vector<Component> comps = SplitKey(s.source, 0, key);
+  const toml::node* n = &root;
+  for (const Component& c : comps) {
+    const toml::table* t = n->as_table();
+    n = t ? t->get(c.name) : nullptr;
+    if (n != nullptr && c.index) {
+      const toml::array* arr = n->as_array();
+      n = arr && *c.index < arr->size() ? arr->get(*c.index) : nullptr;
+    }
+    if (n == nullptr) {
+      throw InputError(s.source, 0, key,
+                       "no such key in the resolved scenario (tirewear run --dump-scenario "
+                       "lists every key)");
+    }
+  }
+  switch (n->type()) {
+    case toml::node_type::integer:
+      return n->as_integer()->get();
+    case toml::node_type::floating_point:
+      return n->as_floating_point()->get();
+    case toml::node_type::boolean:
+      return n->as_boolean()->get();
+    case toml::node_type::string:
+      return n->as_string()->get();
+    default:
+      throw InputError(s.source, 0, key,
+                       fmt::format("is {}, not a single value; name one of its keys",
+                                   WithArticle(TypeName(*n))));
+  }
+}
+
+RunnableText ReadRunnableText(const std::string& path) {
   const std::string text = ReadScenarioText(path);
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   const toml::table root = ParseToml(text, path);
   const toml::table* sweep = root.get_as<toml::table>("sweep");
   const toml::node* base = sweep ? sweep->get("base") : nullptr;
-  if (base == nullptr) return ReadScenarioFile(path);  // a scenario (its [sweep] is ignored)
+  // A scenario (its [sweep], if any, is ignored by the scenario reader): its own text, so that
+  // messages name the file's lines.
+  if (base == nullptr) return {text, path, dir.string()};
   const auto* name = base->as_string();
   if (name == nullptr) {
     throw InputError(path, LineOf(*base), "sweep.base", "expected a scenario file name");
   }
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   const std::string file = (dir / name->get()).lexically_normal().string();
-  if (root.size() == 1) return ReadScenarioFile(file);  // only [sweep]: its base case
+  if (root.size() == 1) {  // only [sweep]: its base case, the base file as it is
+    return {ReadScenarioText(file), file, std::filesystem::path(file).parent_path().string()};
+  }
   // Sections beside [sweep] lay over the base key by key, as ParseSweep builds the cases.
   toml::table merged = ParseToml(ReadScenarioText(file), file);
   for (const auto& [k, v] : root) {
@@ -582,7 +657,16 @@ sim::Scenario ReadRunnableScenario(const std::string& path) {
       merged.insert_or_assign(k, v);
     }
   }
-  return ParseScenario(Serialize(merged), path, dir.string());
+  return {Serialize(merged), path, dir.string()};
+}
+
+SweepSpec ReadSweepFile(const std::string& path) {
+  return ParseSweep(ReadScenarioText(path), path);
+}
+
+sim::Scenario ReadRunnableScenario(const std::string& path) {
+  const RunnableText t = ReadRunnableText(path);
+  return ParseScenario(t.text, t.source, t.base_dir);
 }
 
 }  // namespace tirewear::io

@@ -34,9 +34,11 @@
 // here (a figure that no case reports leaves the sweep without a best case).
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "tirewear/sim/scenario.h"
@@ -129,6 +131,45 @@ struct ScenarioKeyValue {
 /// dropped. Throws InputError naming the key's source, line and key.
 std::string SetScenarioKeys(std::string_view text, const std::string& text_source,
                             const std::vector<ScenarioKeyValue>& keys);
+
+/// A value of any scalar TOML type, in the file's units.
+using ScenarioValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// A dotted scenario key set to a value of any scalar type (the Python module's
+/// scenario["rig.load_n"] = 900); source and line name where it was set, for messages.
+struct ScenarioKeySetting {
+  std::string key;
+  ScenarioValue value;
+  std::string source;
+  int line = 0;
+};
+
+/// Scenario text with the keys set (the key syntax of a swept key); unlike SetScenarioKeys, a
+/// missing section on the way is created (a list entry "phase[I]" must exist) and a [sweep]
+/// table is kept. Throws InputError naming the key's source, line and key. The result is not
+/// parsed as a scenario: the caller does (an unknown key or a bad value is refused there).
+std::string SetScenarioValues(std::string_view text, const std::string& text_source,
+                              const std::vector<ScenarioKeySetting>& keys);
+
+/// Scenario text with its [sweep] table replaced by one built from the arguments (mode "grid"
+/// or "list", the ranking figure and goal, and each swept key's values in order). ParseSweep
+/// checks the result.
+std::string SweepText(std::string_view text, const std::string& text_source,
+                      const std::vector<std::pair<std::string, std::vector<ScenarioValue>>>& values,
+                      const std::string& mode, const std::string& figure, const std::string& goal);
+
+/// The value of a dotted key ("rig.load_n", "phase[1].duration_s") in the resolved scenario
+/// (every default filled in, file units: what `tirewear run --dump-scenario` prints). Throws
+/// InputError naming the scenario's source and the key when there is no such single value.
+ScenarioValue ResolvedValue(const sim::Scenario& s, const std::string& key);
+
+/// The text of what `tirewear run` runs for `path` (see ReadRunnableScenario), with the source
+/// and base folder to parse it with: the file's own text when it has no [sweep] table (so
+/// messages name its lines), else the text with [sweep] dropped or the base case composed.
+struct RunnableText {
+  std::string text, source, base_dir;
+};
+RunnableText ReadRunnableText(const std::string& path);
 
 /// Parses the [sweep] table of scenario text and builds every case. `source` names the text
 /// in messages. Throws InputError.

@@ -81,25 +81,27 @@ std::string CaseScenarioText(const std::string& text, const std::string& base_di
   return text.substr(0, body) + os.str() + "\n";
 }
 
-namespace {
-
-void RunCase(const io::SweepCase& c, const std::string& base_dir, const std::string& source,
-             const std::string& output_dir, io::ResultSet* set, SweepCaseResult& out) {
+void RunSweepCase(const io::SweepCase& c, const std::string& base_dir, const std::string& source,
+                  const std::string& output_dir, const CaseFileSink& add, SweepCaseResult& out) {
   out.index = c.index;
   out.values = c.values;
   try {
     std::string case_source = fmt::format("{} (case {:03d})", source, c.index);
     const std::string text = CaseScenarioText(c.scenario_text, base_dir);
-    if (set != nullptr) {
+    if (add) {
       case_source = CaseDir(output_dir, c.index) + "/scenario.toml";
-      set->Add(CaseName(c.index) + "/scenario.toml", text);
+      add(CaseName(c.index) + "/scenario.toml", text);
     }
     const sim::Scenario s = io::ParseScenario(text, case_source, base_dir);
     const io::ResultOptions files = io::ResultOptionsFor(s);
     RunOptions opt;
-    opt.record_timeseries = set != nullptr && files.timeseries;
+    opt.record_timeseries = add && files.timeseries;
     const RunResult r = RunScenario(s, opt);
-    if (set != nullptr) io::AddResults(r, *set, files, CaseName(c.index) + "/");
+    if (add) {
+      for (const auto& [name, content] : io::ResultFiles(r, files)) {
+        add(CaseName(c.index) + "/" + name, content);
+      }
+    }
     out.figures = sim::Figures(r);
     out.ok = true;
   } catch (const std::exception& e) {
@@ -112,8 +114,6 @@ void RunCase(const io::SweepCase& c, const std::string& base_dir, const std::str
     out.figures.clear();
   }
 }
-
-}  // namespace
 
 const double* SweepCaseResult::Figure(const std::string& name) const {
   for (const auto& [n, v] : figures) {
@@ -151,7 +151,9 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
   tbb::task_arena arena(threads >= 1 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(0, n, [&](int i) {
-      RunCase(spec.cases[i], base_dir, source, output_dir, set.get(), result.cases[i]);
+      CaseFileSink add;
+      if (set) add = [&](const std::string& name, std::string_view text) { set->Add(name, text); };
+      RunSweepCase(spec.cases[i], base_dir, source, output_dir, add, result.cases[i]);
       const int finished = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -160,7 +162,20 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
     });
   });
 
+  FinishSweep(result);
+  if (set) {
+    set->Add("sweep.csv", SweepCsv(result));
+    set->Publish();
+  }
+  return result;
+}
+
+void FinishSweep(SweepResult& result) {
   // Everything below runs in case order: independent of the thread count.
+  result.figure_names.clear();
+  result.best = -1;
+  result.best_value = 0.0;
+  result.failed = 0;
   for (const SweepCaseResult& c : result.cases) {
     if (!c.ok) {
       ++result.failed;
@@ -172,20 +187,15 @@ SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
         result.figure_names.push_back(name);
       }
     }
-    const double* f = c.Figure(spec.figure);
+    const double* f = c.Figure(result.figure);
     if (f == nullptr || !std::isfinite(*f)) continue;
     const bool better =
-        result.best < 0 || (spec.goal == "max" ? *f > result.best_value : *f < result.best_value);
+        result.best < 0 || (result.goal == "max" ? *f > result.best_value : *f < result.best_value);
     if (better) {
       result.best = c.index;
       result.best_value = *f;
     }
   }
-  if (set) {
-    set->Add("sweep.csv", SweepCsv(result));
-    set->Publish();
-  }
-  return result;
 }
 
 std::string SweepCsv(const SweepResult& r) {

@@ -24,6 +24,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -64,6 +65,23 @@ using SweepProgress = std::function<void(int, int)>;
 SweepResult RunSweep(const io::SweepSpec& spec, const std::string& base_dir,
                      const std::string& source, int threads, const std::string& output_dir,
                      const SweepProgress& progress = {});
+
+/// Receives a result file of a case: its name in the sweep's folder ("case_003/summary.json")
+/// and its contents.
+using CaseFileSink = std::function<void(const std::string&, std::string_view)>;
+
+/// Runs one case as RunSweep does (its messages name output_dir's case_NNN/scenario.toml when
+/// `add` is set, else "source (case NNN)"), handing its files to `add` (scenario.toml,
+/// summary.json, wear_profile.csv, and timeseries.csv unless the case turns it off); no files
+/// and no time series when `add` is empty. Never throws: a failed case is out.ok = false with
+/// the message. This is what a distributed sweep (the Python module's tirewear.sweep with a
+/// Dask client) runs on a worker, so that its files and figures equal a local sweep's.
+void RunSweepCase(const io::SweepCase& c, const std::string& base_dir, const std::string& source,
+                  const std::string& output_dir, const CaseFileSink& add, SweepCaseResult& out);
+
+/// Fills figure_names, best, best_value and failed from result.cases (in case order) and
+/// result.figure and goal: what RunSweep does after the last case.
+void FinishSweep(SweepResult& result);
 
 /// The case's scenario text with every relative file key made absolute against base_dir (and
 /// the working directory); its leading comment lines kept, every line where it was.
