@@ -4,6 +4,7 @@
 //                      [--write FILE] [--output DIR] [--no-timeseries]
 //   tirewear calibrate SCENARIO --measurements FILE [--output DIR]
 //   tirewear sweep SCENARIO [--threads N] [--output DIR]
+//   tirewear sweep SCENARIO --dask ADDRESS [--output DIR] [--resume] [--case-timeout S]
 //   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
 //   tirewear --version | --help | SUBCOMMAND --help
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
@@ -11,20 +12,27 @@
 // or an output path is a symlink), 2 bad input or a usage error (the message names file,
 // line and key; a usage error prints the usage line).
 // A sweep whose cases ran exits 0 even when some cases failed (their count on stderr).
+// `sweep --dask` runs the cases on a Dask cluster: it hands off (execv) to the Python module,
+// `python3 -m tirewear sweep ...` (python/tirewear/__main__.py, tirewear.distributed), with the
+// build's module folder first on PYTHONPATH; the interpreter is the build's (or $TIREWEAR_PYTHON).
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <string_view>
 #include <thread>
+#include <vector>
 
 #include "tirewear/default_scenario.h"
 #include "tirewear/io/errors.h"
@@ -191,6 +199,47 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
   return 0;
 }
 
+/// tirewear sweep --dask: replaces this process with the Python module's command line,
+/// `python3 -m tirewear sweep SCENARIO --dask ADDRESS ...` (the output default, the table and
+/// the exit codes are the same as the local sweep's). Returns only when the interpreter cannot
+/// be started.
+int DaskSweepCommand(const std::string& scenario_path, const std::string& address,
+                     const std::string& output, bool resume, double case_timeout) {
+#if defined(TIREWEAR_PYTHON_EXECUTABLE) && defined(TIREWEAR_PYTHON_PATH)
+  const char* override_python = std::getenv("TIREWEAR_PYTHON");
+  const std::string python = (override_python != nullptr && *override_python != '\0')
+                                 ? override_python
+                                 : TIREWEAR_PYTHON_EXECUTABLE;
+  const char* old_path = std::getenv("PYTHONPATH");
+  std::string path = TIREWEAR_PYTHON_PATH;
+  if (old_path != nullptr && *old_path != '\0') path += std::string(":") + old_path;
+  ::setenv("PYTHONPATH", path.c_str(), 1);
+  std::vector<std::string> args = {python,        "-m",     "tirewear", "sweep",
+                                   scenario_path, "--dask", address};
+  if (!output.empty()) args.insert(args.end(), {"--output", output});
+  if (resume) args.emplace_back("--resume");
+  if (case_timeout > 0.0)
+    args.insert(args.end(), {"--case-timeout", fmt::format("{}", case_timeout)});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::cout.flush();
+  ::execv(python.c_str(), argv.data());
+  std::cerr << "tirewear: error: cannot start the Python interpreter " << python
+            << " for --dask: " << std::strerror(errno) << "\n";
+  return 1;
+#else
+  (void)scenario_path;
+  (void)address;
+  (void)output;
+  (void)resume;
+  (void)case_timeout;
+  std::cerr << "tirewear: error: --dask needs the Python module, and this tirewear was built "
+               "without it (TIREWEAR_PYTHON=OFF)\n";
+  return 2;
+#endif
+}
+
 /// tirewear abrasion-index: the candidate and the reference scenario (the same test with two
 /// tires, jobs/abrasion_index.h) run one after the other; their results go to candidate/ and
 /// reference/ of the output folder, the index to abrasion_index.json and stdout.
@@ -316,6 +365,7 @@ constexpr const char* kUsage =
     "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
     "       tirewear calibrate SCENARIO --measurements FILE [--output DIR]\n"
     "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
+    "       tirewear sweep SCENARIO --dask ADDRESS [--output DIR] [--resume] [--case-timeout S]\n"
     "       tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
@@ -388,12 +438,29 @@ int main(int argc, char** argv) {
       app.add_subcommand("sweep", "run every case of the scenario's [sweep] table in parallel");
   sweep->add_option("scenario", sweep_scenario, "scenario TOML file with a [sweep] table")
       ->required();
-  sweep
-      ->add_option("--threads,-j", sweep_threads,
-                   fmt::format("cases run at once, >= 1 (default: the cores, {})", cores))
-      ->check(CLI::PositiveNumber);
+  CLI::Option* sweep_threads_opt =
+      sweep
+          ->add_option("--threads,-j", sweep_threads,
+                       fmt::format("cases run at once, >= 1 (default: the cores, {})", cores))
+          ->check(CLI::PositiveNumber);
   sweep->add_option("--output,-o", sweep_output,
                     "result directory (default: results/<scenario name>_sweep)");
+  std::string sweep_dask;
+  bool sweep_resume = false;
+  double sweep_case_timeout = 0.0;
+  CLI::Option* sweep_dask_opt = sweep->add_option(
+      "--dask", sweep_dask,
+      "run the cases on the Dask cluster of this scheduler (e.g. tcp://10.0.0.5:8786), one task "
+      "per case, each in its own process on a worker (docs/tutorials/sweep_on_a_cluster.md)");
+  CLI::Option* sweep_resume_opt =
+      sweep->add_flag("--resume", sweep_resume,
+                      "with --dask: skip the cases that an interrupted sweep into the same output "
+                      "already finished (its journal <output>.journal)");
+  CLI::Option* sweep_timeout_opt =
+      sweep
+          ->add_option("--case-timeout", sweep_case_timeout,
+                       "with --dask: seconds a case may run before it is stopped and failed, > 0")
+          ->check(CLI::PositiveNumber);
 
   std::string ai_candidate, ai_reference, ai_output;
   CLI::App* ai = app.add_subcommand(
@@ -475,7 +542,21 @@ int main(int argc, char** argv) {
       return CalibrateCommand(cal_scenario, cal_phase, projected ? cal_projected : cal_mass,
                               projected, cal_write, cal_output, cal_no_ts);
     }
-    if (sweep->parsed()) return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
+    if (sweep->parsed()) {
+      if (sweep_dask_opt->count() > 0) {
+        if (sweep_threads_opt->count() > 0) {
+          return UsageError(
+              "--threads and --dask exclude each other (on a cluster each worker "
+              "runs its cases; start workers with --nthreads)");
+        }
+        return DaskSweepCommand(sweep_scenario, sweep_dask, sweep_output, sweep_resume,
+                                sweep_case_timeout);
+      }
+      if (sweep_resume_opt->count() > 0 || sweep_timeout_opt->count() > 0) {
+        return UsageError("--resume and --case-timeout need --dask");
+      }
+      return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
+    }
     if (ai->parsed()) return AbrasionIndexCommand(ai_candidate, ai_reference, ai_output);
     if (fit->parsed()) {
       return FitTireCommand(fit_tir, fit_pressure, fit_depth, fit_shore, fit_write, fit_carcass_of,
