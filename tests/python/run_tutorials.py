@@ -23,8 +23,8 @@ The convention, for the writer of a tutorial:
   status N, e.g. ```sh exit=2 for a refused input) and `norun` (shown, not run: a command for
   another machine). Use both sparingly: a tutorial is meant to run as written.
 
-Usage: run_tutorials.py [--keep DIR] [--timeout S] [TUTORIAL.md ...]  (default: every
-docs/tutorials/*.md but README.md). Exit 0 when every tutorial passed, 1 otherwise.
+Usage: run_tutorials.py [-v] [--keep DIR] [--timeout S] [TUTORIAL.md ...]  (default: every
+docs/tutorials/*.md but README.md); -v prints what each block printed. Exit 0 when every tutorial passed, 1 otherwise.
 """
 
 import argparse
@@ -152,7 +152,7 @@ def _tail(text, limit=6000):
     return text if len(text) <= limit else "...\n" + text[-limit:]
 
 
-def run_tutorial(path, folder=None, timeout_s=DEFAULT_TIMEOUT_S, log=None):
+def run_tutorial(path, folder=None, timeout_s=DEFAULT_TIMEOUT_S, log=None, show_output=False):
     """Runs one tutorial in `folder` (default: a fresh temporary folder, removed afterwards).
     Returns [(block line, kind, seconds)] of the blocks run or written; raises TutorialError
     naming the page, the block's line, its exit status and its output when a block fails."""
@@ -193,6 +193,8 @@ def run_tutorial(path, folder=None, timeout_s=DEFAULT_TIMEOUT_S, log=None):
             seconds = time.monotonic() - start
             if log is not None:
                 log(f"{path.name}:{block.line}: {kind} {seconds:.2f} s, exit {proc.returncode}")
+                if show_output:
+                    log(proc.stdout.rstrip("\n"))
             if proc.returncode != expected:
                 raise TutorialError(
                     f"{path}:{block.line}: ```{block.lang} block exited {proc.returncode}"
@@ -210,6 +212,7 @@ def main(argv=None):
                         help="run in DIR/<tutorial stem> (created, must be empty) and keep it")
     parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
                         help="seconds one block may run (default %(default)g)")
+    parser.add_argument("-v", "--verbose", action="store_true", help="print each block's output")
     args = parser.parse_args(argv)
     paths = args.tutorials or tutorial_paths()
     failed = 0
@@ -217,7 +220,7 @@ def main(argv=None):
         folder = args.keep / p.stem if args.keep else None
         start = time.monotonic()
         try:
-            done = run_tutorial(p, folder, args.timeout, log=print)
+            done = run_tutorial(p, folder, args.timeout, log=print, show_output=args.verbose)
             print(f"PASS {p} ({len(done)} blocks, {time.monotonic() - start:.1f} s)")
         except TutorialError as e:
             failed += 1

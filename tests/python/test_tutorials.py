@@ -128,3 +128,17 @@ def test_bad_pages_are_refused(tmp_path, tirewear_binary, monkeypatch):
         run_tutorials.run_tutorial(page(tmp_path, "x\n\n```sh\necho\n"))
     with pytest.raises(run_tutorials.TutorialError, match=r"must be a relative name"):
         run_tutorials.run_tutorial(page(tmp_path, "```csv file=../escape.csv\na\n```\n"))
+
+
+def test_the_car_tutorial_keeps_the_bundled_tire():
+    """docs/tutorials/own_car_own_route.md says its tire, thermal and wear sections are those of
+    scenarios/passenger_car_gps.toml: held here, so that a change of the bundled tire shows."""
+    import tomllib
+
+    md = run_tutorials.TUTORIALS / "own_car_own_route.md"
+    (block,) = [b for b in run_tutorials.parse_blocks(md) if b.file_name == "my_scenario.toml"]
+    mine = tomllib.loads(block.text)
+    with open(run_tutorials.ROOT / "scenarios" / "passenger_car_gps.toml", "rb") as f:
+        bundled = tomllib.load(f)
+    for section in ("tire", "contact_patch", "friction", "rubber", "thermal", "wear"):
+        assert mine[section] == bundled[section], f"[{section}] differs from the bundled scenario"
