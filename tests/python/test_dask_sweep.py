@@ -204,6 +204,21 @@ def test_command_line_dask_sweep_equals_local_cli(client, tirewear_binary, repo_
         f"r25b_load_sweep: 3 cases (grid), Dask at {address} (2 workers)"
     )
 
+    # A crashed case: exit 0, its row "error", and on stderr the local sweep's lines for a
+    # failed case.
+    crashed = subprocess.run(
+        [binary, "sweep", str(sweep_file), "--dask", address, "--output", "crashed"],
+        cwd=tmp_path / "dask",
+        env=dict(os.environ, TIREWEAR_TEST_CRASH_CASES="1"),
+        capture_output=True,
+        text=True,
+    )
+    assert crashed.returncode == 0, crashed.stderr
+    assert crashed.stderr.endswith(
+        "tirewear: case 001 failed: case process died: signal 11 (SIGSEGV)\n"
+        "tirewear: 1 of 3 cases failed\n"
+    )
+
     # --threads with --dask is a usage error.
     both = subprocess.run(
         [str(pathlib.Path(tirewear_binary).resolve()), "sweep", str(sweep_file), "--dask", address, "--threads", "2"],
