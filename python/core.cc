@@ -152,18 +152,28 @@ py::list Pairs(const std::vector<std::pair<std::string, std::string>>& v) {
   return out;
 }
 
+/// What a run gives, computed with the GIL released: the run, its figures and its files.
+struct RunOutput {
+  sim::RunResult result;
+  std::vector<std::pair<std::string, double>> figures;
+  std::vector<std::pair<std::string, std::string>> files;
+  double start = 0.0;      ///< the engine's start [s, CLOCK_MONOTONIC]
+  double end = 0.0;        ///< the run's end
+  double files_end = 0.0;  ///< the result files written (in memory)
+};
+
 /// A run's results as a dict (python/tirewear/__init__.py builds tirewear.Result from it).
-py::dict RunDict(const sim::RunResult& r, const io::ResultOptions& files, double start,
-                 double end) {
+py::dict RunDict(const RunOutput& o) {
+  const sim::RunResult& r = o.result;
   py::dict d;
   d["scenario_name"] = r.scenario_name;
   d["rig_type"] = r.rig_type;
   d["tire_model"] = r.tire_model;
   py::list figures;
-  for (const auto& [name, v] : sim::Figures(r)) figures.append(py::make_tuple(name, v));
+  for (const auto& [name, v] : o.figures) figures.append(py::make_tuple(name, v));
   d["figures"] = figures;
   py::dict file_texts;
-  for (const auto& [name, text] : io::ResultFiles(r, files)) file_texts[py::str(name)] = text;
+  for (const auto& [name, text] : o.files) file_texts[py::str(name)] = text;
   d["files"] = file_texts;
   const std::size_t cols = r.timeseries_columns.size();
   const std::size_t rows = cols > 0 ? r.timeseries.size() / cols : 0;
@@ -183,8 +193,9 @@ py::dict RunDict(const sim::RunResult& r, const io::ResultOptions& files, double
     tires.append(td);
   }
   d["tires"] = tires;
-  d["start"] = start;
-  d["end"] = end;
+  d["start"] = o.start;
+  d["end"] = o.end;
+  d["files_end"] = o.files_end;
   return d;
 }
 
@@ -192,17 +203,19 @@ py::dict RunHandle(const ScenarioHandle& h, bool timeseries) {
   sim::Scenario s = h.scenario;
   if (!timeseries) s.output.timeseries_rate = 0.0;
   const io::ResultOptions files = io::ResultOptionsFor(s);
-  sim::RunResult r;
-  double start = 0.0, end = 0.0;
+  RunOutput o;
   {
     py::gil_scoped_release release;
-    start = MonotonicNow();
+    o.start = MonotonicNow();
     sim::RunOptions opt;
     opt.record_timeseries = files.timeseries;
-    r = sim::RunScenario(s, opt);
-    end = MonotonicNow();
+    o.result = sim::RunScenario(s, opt);
+    o.end = MonotonicNow();
+    o.figures = sim::Figures(o.result);
+    o.files = io::ResultFiles(o.result, files);
+    o.files_end = MonotonicNow();
   }
-  return RunDict(r, files, start, end);
+  return RunDict(o);
 }
 
 io::SweepCase CaseFromDict(const py::dict& d) {

@@ -156,6 +156,9 @@ class Result:
         self.timeseries_phase = list(d["timeseries_phase"])
         #: The engine's own start and end of the run, time.monotonic() seconds.
         self.timing = (d["start"], d["end"])
+        #: When the engine had the result files ready (time.monotonic()): what the command
+        #: line also does before it writes them; the rest of the call is the module's.
+        self.files_ready = d["files_end"]
         self._tires = {t["name"]: t for t in d["tires"]}
 
     @property
@@ -340,7 +343,8 @@ def sweep(
         )
     if resume:
         raise ValueError("resume=True needs a Dask client (tirewear.sweep(..., client=...))")
-    return SweepResult(_core.run_sweep(text, src, base_dir, int(threads), output or ""))
+    out = os.fspath(output) if output is not None else ""
+    return SweepResult(_core.run_sweep(text, src, base_dir, int(threads), out))
 
 
 def calibrate(scenario, phase=None, mass_g=None, projected_mass_g=None):
