@@ -32,6 +32,7 @@ import dataclasses
 import os
 import pathlib
 import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -152,6 +153,37 @@ def _tail(text, limit=6000):
     return text if len(text) <= limit else "...\n" + text[-limit:]
 
 
+def _run_block(argv, cwd, env, timeout_s, output_path):
+    """Runs one block in its own session (process group); its output (stdout and stderr
+    together) goes to a file, so that a background process the block leaves behind cannot hold
+    a pipe open. When the block has exited, or has run past timeout_s, what is left of its
+    process group is stopped (SIGTERM, then SIGKILL). Returns (exit status or None on timeout,
+    output)."""
+    with open(output_path, "w+", encoding="utf-8", errors="replace") as out:
+        proc = subprocess.Popen(argv, cwd=cwd, env=env, stdin=subprocess.DEVNULL, stdout=out,
+                                stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            returncode = proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            returncode = None
+        for sig, grace in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 0.0)):
+            try:
+                os.killpg(proc.pid, sig)  # the block's own group: its pid is the group's id
+            except ProcessLookupError:
+                break
+            deadline = time.monotonic() + grace
+            while time.monotonic() < deadline:
+                try:
+                    os.killpg(proc.pid, 0)
+                except ProcessLookupError:
+                    break
+                time.sleep(0.05)
+        if returncode is None:
+            proc.wait()
+        out.seek(0)
+        return returncode, out.read()
+
+
 def run_tutorial(path, folder=None, timeout_s=DEFAULT_TIMEOUT_S, log=None, show_output=False):
     """Runs one tutorial in `folder` (default: a fresh temporary folder, removed afterwards).
     Returns [(block line, kind, seconds)] of the blocks run or written; raises TutorialError
@@ -181,25 +213,21 @@ def run_tutorial(path, folder=None, timeout_s=DEFAULT_TIMEOUT_S, log=None, show_
                     else [sys.executable, str(script)])
             expected = int(block.attrs.get("exit", 0))
             start = time.monotonic()
-            try:
-                proc = subprocess.run(argv, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
-                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                      text=True, timeout=timeout_s)
-            except subprocess.TimeoutExpired as e:
-                out = e.output.decode() if isinstance(e.output, bytes) else (e.output or "")
+            returncode, output = _run_block(argv, cwd, env, timeout_s, scripts / "output.txt")
+            if returncode is None:
                 raise TutorialError(
                     f"{path}:{block.line}: ```{block.lang} block ran past {timeout_s:g} s\n"
-                    f"--- block ---\n{block.text}--- output ---\n{_tail(out)}") from None
+                    f"--- block ---\n{block.text}--- output ---\n{_tail(output)}")
             seconds = time.monotonic() - start
             if log is not None:
-                log(f"{path.name}:{block.line}: {kind} {seconds:.2f} s, exit {proc.returncode}")
+                log(f"{path.name}:{block.line}: {kind} {seconds:.2f} s, exit {returncode}")
                 if show_output:
-                    log(proc.stdout.rstrip("\n"))
-            if proc.returncode != expected:
+                    log(output.rstrip("\n"))
+            if returncode != expected:
                 raise TutorialError(
-                    f"{path}:{block.line}: ```{block.lang} block exited {proc.returncode}"
+                    f"{path}:{block.line}: ```{block.lang} block exited {returncode}"
                     f"{'' if expected == 0 else f' (expected {expected})'} after {seconds:.2f} s"
-                    f" in {cwd}\n--- block ---\n{block.text}--- output ---\n{_tail(proc.stdout)}")
+                    f" in {cwd}\n--- block ---\n{block.text}--- output ---\n{_tail(output)}")
             done.append((block.line, kind, seconds))
         return done
 

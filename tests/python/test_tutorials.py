@@ -7,6 +7,7 @@ block's line and its output."""
 import os
 import pathlib
 import sys
+import time
 
 import pytest
 
@@ -142,3 +143,31 @@ def test_the_car_tutorial_keeps_the_bundled_tire():
         bundled = tomllib.load(f)
     for section in ("tire", "contact_patch", "friction", "rubber", "thermal", "wear"):
         assert mine[section] == bundled[section], f"[{section}] differs from the bundled scenario"
+
+
+def test_a_background_process_left_behind_is_stopped(tmp_path, tirewear_binary, monkeypatch):
+    """A block that starts a server in the background and exits does not hang the runner
+    (its output goes to a file, not a pipe), and what it left is stopped with it."""
+    monkeypatch.setenv("TIREWEAR_BINARY", str(tirewear_binary))
+    out = tmp_path / "out"
+    md = page(tmp_path, "```sh\nsleep 300 &\necho $! > pid.txt\n```\n")
+    start = time.monotonic()
+    run_tutorials.run_tutorial(md, folder=out)
+    assert time.monotonic() - start < 30
+    pid = int((out / "pid.txt").read_text())
+    assert not pathlib.Path(f"/proc/{pid}").exists() or "Z" in _state(pid)
+
+
+def _state(pid):
+    """The process state letter of /proc/PID/stat (Z: a zombie, not running)."""
+    try:
+        return pathlib.Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except FileNotFoundError:
+        return "Z"
+
+
+def test_a_block_past_its_time_limit_fails(tmp_path, tirewear_binary, monkeypatch):
+    monkeypatch.setenv("TIREWEAR_BINARY", str(tirewear_binary))
+    md = page(tmp_path, "```sh\necho started\nsleep 300\n```\n")
+    with pytest.raises(run_tutorials.TutorialError, match=r"(?s)ran past 1 s.*started"):
+        run_tutorials.run_tutorial(md, timeout_s=1)
