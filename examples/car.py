@@ -28,8 +28,8 @@ for tire in r.tires:
 
 # The time series (10 rows per second) as a pandas DataFrame; the speed and lateral acceleration.
 ts = r.timeseries_frame()
-print(ts[["time_s", "speed_kmh", "ay_ms2", "front_left_fy_n"]].describe().loc[["mean", "min", "max"]]
-      .to_string(float_format=lambda v: f"{v:.2f}"))
+stats = ts[["time_s", "speed_kmh", "ay_ms2", "front_left_fy_n"]].describe()
+print(stats.loc[["mean", "min", "max"]].to_string(float_format=lambda v: f"{v:.2f}"))
 
 # The front-left tire's worn tread across its width (mean over the sectors), micrometres.
 wp = r.wear_profile("front_left")

@@ -18,11 +18,13 @@ s = s.with_values(values)
 
 r = s.run(timeseries=False)
 print(f"{s['vehicle.model']} model, {r.figures['total.duration_s']:.0f} s driven, "
-      f"{r.figures['total.distance_km']:.2f} km, projected to {s['vehicle.target_distance_km']:.0f} km")
+      f"{r.figures['total.distance_km']:.2f} km, "
+      f"projected to {s['vehicle.target_distance_km']:.0f} km")
 print("axle   left [g]   right [g]   (lateral wear over the target distance)")
 for axle in range(1, 7):
     left = r.figures[f"axle{axle}_left.lateral_wear.mass_g"]
     right = r.figures[f"axle{axle}_right.lateral_wear.mass_g"]
     print(f"{axle:4d} {left:10.2f} {right:11.2f}")
 print(f"all 12 tires: {r.figures['lateral_wear.total_mass_g']:.1f} g of lateral wear; "
-      f"the run itself: {r.figures['total.mass_loss_g']:.3f} g over {r.figures['total.distance_km']:.2f} km")
+      f"the run itself: {r.figures['total.mass_loss_g']:.3f} g "
+      f"over {r.figures['total.distance_km']:.2f} km")

@@ -24,7 +24,8 @@ The convention, for the writer of a tutorial:
   another machine). Use both sparingly: a tutorial is meant to run as written.
 
 Usage: run_tutorials.py [-v] [--keep DIR] [--timeout S] [TUTORIAL.md ...]  (default: every
-docs/tutorials/*.md but README.md); -v prints what each block printed. Exit 0 when every tutorial passed, 1 otherwise.
+docs/tutorials/*.md but README.md); -v prints what each block printed. Exit 0 when every
+tutorial passed, 1 otherwise.
 """
 
 import argparse
@@ -38,7 +39,8 @@ import sys
 import tempfile
 import time
 
-ROOT = pathlib.Path(os.environ.get("TIREWEAR_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+ROOT = pathlib.Path(
+    os.environ.get("TIREWEAR_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 TUTORIALS = ROOT / "docs" / "tutorials"
 RUNNABLE = {"sh": "sh", "bash": "sh", "python": "python", "python3": "python", "py": "python"}
 FENCE = re.compile(r"^(?P<indent> {0,3})(?P<fence>`{3,}|~{3,})(?P<info>.*)$")

@@ -96,13 +96,13 @@ tirewear run does_not_exist.toml
 def test_a_failing_block_names_the_page_its_line_and_its_output(tmp_path, tirewear_binary,
                                                                 monkeypatch):
     monkeypatch.setenv("TIREWEAR_BINARY", str(tirewear_binary))
-    md = page(tmp_path, "text\n\n```sh\necho fine\n```\n\n```sh\necho before\nfalse\necho after\n```\n")
+    md = page(tmp_path,
+              "text\n\n```sh\necho fine\n```\n\n```sh\necho before\nfalse\necho after\n```\n")
     with pytest.raises(run_tutorials.TutorialError) as e:
         run_tutorials.run_tutorial(md)
     message = str(e.value)
     assert f"{md}:7:" in message and "exited 1" in message
-    assert "before" in message and "after\n--- output" not in message.split("--- block ---")[0]
-    assert "--- output ---\nbefore\n" in message  # bash -e stopped at `false`
+    assert message.endswith("--- output ---\nbefore\n")  # bash -e stopped at `false`
 
 
 def test_pipefail_and_unset_variables_fail(tmp_path, tirewear_binary, monkeypatch):
