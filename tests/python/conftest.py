@@ -32,6 +32,7 @@ def tirewear_binary():
 
 @pytest.fixture(scope="session")
 def data_dir():
-    """The external data folder (../shared/data by default); tests needing it skip without it."""
-    path = pathlib.Path(os.environ.get("TIREWEAR_DATA_DIR", ROOT.parent / "shared" / "data"))
-    return path if path.is_dir() else None
+    """The external data folder (TIREWEAR_DATA_DIR, which ctest sets from the CMake cache
+    variable of the same name); None where it is unset or absent: tests needing it skip."""
+    value = os.environ.get("TIREWEAR_DATA_DIR", "")
+    return pathlib.Path(value) if value and pathlib.Path(value).is_dir() else None
