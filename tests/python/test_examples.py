@@ -3,7 +3,7 @@ process with this interpreter and the PYTHONPATH of the environment (ctest sets 
 build's python/ folder). Checked: exit 0 and that the printed
 figures are sane. Sane means positive where a mass lost, an energy dissipated or a distance
 driven cannot be anything else (conservation: a tread only loses rubber, friction only
-dissipates); equality to the CLI is tests/python/test_*cli* (the lead's), not here."""
+dissipates); equality to the CLI is tests/python/test_module.py's (the lead's), not here."""
 
 import os
 import pathlib
