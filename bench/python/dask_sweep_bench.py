@@ -45,6 +45,7 @@ def timed_sweep(n_workers, base):
         dashboard_address=None,
     ) as cluster, Client(cluster) as client:
         tirewear.sweep(base, values={"rig.load_n": LOADS[:n_workers]}, client=client)  # warm-up
+        print(f"  load average before ({n_workers} worker(s)): {os.getloadavg()[0]:.2f}")
         start = time.perf_counter()
         r = tirewear.sweep(base, values={"rig.load_n": LOADS}, client=client)
         wall = time.perf_counter() - start

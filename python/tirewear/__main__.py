@@ -89,12 +89,17 @@ def sweep_command(args):
     from dask.distributed import Client
 
     show, clear = _progress_line()
-    text, src, base_dir = tirewear._sweep_source(path, None, None, None, None)
     with Client(args.dask, timeout="30s") as client:
         workers = len(client.scheduler_info().get("workers", {}))
+        if workers == 0:
+            sys.stderr.write(
+                f"tirewear: no workers at {args.dask} yet: the cases wait for the first to join\n"
+            )
+        # The sweep file's folder, as tirewear.sweep(path) and the local command line take it.
+        base_dir = os.path.dirname(path)
         r = distributed.sweep(
             text,
-            src,
+            path,
             base_dir,
             client,
             output=output,
@@ -141,6 +146,12 @@ def main(argv=None):
     except InputError as e:
         sys.stderr.write(f"tirewear: error: {e}\n")
         return 2
+    except KeyboardInterrupt:
+        sys.stderr.write(
+            "\ntirewear: interrupted; the same command with --resume runs only the cases not "
+            "finished\n"
+        )
+        return 130
     except Exception as e:  # a runtime failure: no scheduler, a locked output, ...
         sys.stderr.write(f"tirewear: error: {e}\n")
         return 1

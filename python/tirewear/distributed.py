@@ -56,9 +56,12 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 import uuid
 
 from . import _core
+
+_POLL_S = 1.0  # s: how often a running case looks for its timeout and its task's cancellation
 
 _HOOK_VARIABLES = (
     "TIREWEAR_TEST_CRASH_CASES",
@@ -103,32 +106,82 @@ def run_case(request, case_timeout=None, hooks=None):
     env["PYTHONPATH"] = parent + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     for name, value in (hooks or {}).items():
         env[name] = value
+    cancelled = _cancel_check()
+    child = subprocess.Popen(
+        [sys.executable, "-m", "tirewear._case_process"],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=env,
+    )
+    start = time.monotonic()
+    data = json.dumps(request).encode("utf-8")
     try:
-        done = subprocess.run(
-            [sys.executable, "-m", "tirewear._case_process"],
-            input=json.dumps(request).encode("utf-8"),
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            env=env,
-            timeout=case_timeout,
-            check=False,
-        )
-    except subprocess.TimeoutExpired:
-        # subprocess.run has killed (SIGKILL) and reaped the child.
-        return _failed(request, f"case timed out after {case_timeout:g} s")
-    if done.returncode < 0:
-        number = -done.returncode
+        while True:
+            # Wait in steps of a second at most, to notice a timeout or a cancelled task (the
+            # client interrupted or gone) and kill the child then, rather than leave it to run
+            # on a worker thread that the scheduler counts as free.
+            step = _POLL_S
+            if case_timeout is not None:
+                step = min(step, max(0.0, start + case_timeout - time.monotonic()))
+            try:
+                out, err = child.communicate(input=data, timeout=step)
+                break
+            except subprocess.TimeoutExpired:
+                data = None  # handed over already; communicate() keeps what it has read
+                if case_timeout is not None and time.monotonic() >= start + case_timeout:
+                    _kill(child)
+                    return _failed(request, f"case timed out after {case_timeout:g} s")
+                if cancelled():
+                    _kill(child)
+                    return _failed(request, "case cancelled")
+    except BaseException:
+        _kill(child)
+        raise
+    if child.returncode < 0:
+        number = -child.returncode
         return _failed(
             request, f"case process died: signal {number} ({_signal_name(number)})"
         )
-    if done.returncode != 0:
-        tail = done.stderr.decode("utf-8", "replace").strip().splitlines()
+    if child.returncode != 0:
+        tail = err.decode("utf-8", "replace").strip().splitlines()
         last = tail[-1] if tail else ""
-        return _failed(request, f"case process failed: exit status {done.returncode}: {last}")
+        return _failed(request, f"case process failed: exit status {child.returncode}: {last}")
     try:
-        return json.loads(done.stdout.decode("utf-8"))
+        return json.loads(out.decode("utf-8"))
     except ValueError as e:
         return _failed(request, f"case process gave no readable result: {e}")
+
+
+def _kill(child):
+    """SIGKILL and reap the child (its pipes closed)."""
+    try:
+        child.kill()
+    except OSError:
+        pass
+    child.communicate()
+
+
+def _cancel_check():
+    """A function that tells whether the Dask task running in this thread was cancelled (its
+    client interrupted or gone); always False outside a Dask worker."""
+    try:
+        from distributed import get_worker
+        from distributed.worker import thread_state
+
+        worker = get_worker()
+        key = thread_state.key
+    except (ImportError, ValueError, AttributeError):
+        return lambda: False
+
+    def cancelled():
+        try:
+            ts = worker.state.tasks.get(key)
+        except AttributeError:  # another version's worker: no way to tell
+            return False
+        return ts is None or ts.state in ("cancelled", "released", "forgotten")
+
+    return cancelled
 
 
 # -- the journal (on the client) --------------------------------------------------------------
