@@ -19,7 +19,9 @@ How a sweep runs:
   for one case (tirewear._core.run_sweep_case, jobs::RunSweepCase). A case that crashes the
   child (a segfault, an abort, a kill) fails alone, with the error "case process died: signal
   11 (SIGSEGV)"; the worker and every other case go on. case_timeout (seconds) kills a child
-  that runs longer: "case timed out after N s".
+  that runs longer: "case timed out after N s". A running case whose task is cancelled (the
+  client interrupted or gone) has its process killed within a second (_POLL_S), so that an
+  interrupted sweep leaves no case running on the workers.
 - The child finds the tirewear package through PYTHONPATH: the folder above the package that
   the worker itself imported (the worker must import tirewear to run the task: the same build
   at the same path on every machine, or PYTHONPATH set for the worker).
