@@ -40,6 +40,8 @@ std::string CaseDir(const std::string& output_dir, int index) {
 void MakeAbsolute(toml::node* n, const std::string& base_dir) {
   auto* v = n ? n->as_string() : nullptr;
   if (v == nullptr || v->get().empty()) return;
+  // "data:PATH" names a file of the data directory (a route file), wherever the case runs.
+  if (v->get().rfind("data:", 0) == 0) return;
   const std::filesystem::path p(v->get());
   if (p.is_absolute()) return;
   *v = std::filesystem::absolute(std::filesystem::path(base_dir) / p).lexically_normal().string();
@@ -71,9 +73,14 @@ std::string CaseScenarioText(const std::string& text, const std::string& base_di
   MakeAbsolute(t.at_path("thermal.trace_file").node(), base_dir);
   MakeAbsolute(t.at_path("road.file").node(), base_dir);
   MakeAbsolute(t.at_path("vehicle.file").node(), base_dir);
+  MakeAbsolute(t.at_path("car.file").node(), base_dir);
+  MakeAbsolute(t.at_path("tire.tir_file").node(), base_dir);
   if (toml::array* phases = t.get_as<toml::array>("phase")) {
     for (toml::node& p : *phases) {
-      if (toml::table* pt = p.as_table()) MakeAbsolute(pt->get("trace_file"), base_dir);
+      if (toml::table* pt = p.as_table()) {
+        MakeAbsolute(pt->get("trace_file"), base_dir);
+        MakeAbsolute(pt->get("route_file"), base_dir);
+      }
     }
   }
   std::ostringstream os;

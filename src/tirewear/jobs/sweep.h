@@ -5,8 +5,9 @@
 // Output in output_dir (nothing written when it is empty), published as one result set
 // (io/output_file.h): locked while the sweep runs, swapped in whole after the last case, so the
 // case folders of an older sweep into the same folder vanish:
-//   case_NNN/scenario.toml   the case's scenario, every file key (phase trace_file,
-//                            thermal.trace_file, road.file, vehicle.file) an absolute path, so
+//   case_NNN/scenario.toml   the case's scenario, every file key (phase trace_file and
+//                            route_file, thermal.trace_file, road.file, vehicle.file, car.file,
+//                            tire.tir_file; a route's "data:" name kept) an absolute path, so
 //                            that `tirewear run` runs it from anywhere (messages about the case
 //                            name this file)
 //   case_NNN/summary.json, wear_profile.csv, timeseries.csv (unless the case's

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -119,6 +120,38 @@ double Fig(const SweepCaseResult& c, const std::string& name) {
   const double* v = c.Figure(name);
   EXPECT_NE(v, nullptr) << name;
   return v ? *v : std::nan("");
+}
+
+// A case's scenario.toml runs from anywhere: every file key is made absolute against the
+// sweep file's folder, a route's "data:" name (the data directory) and absolute paths kept.
+TEST(CaseScenarioText, EveryFileKeyBecomesAbsolute) {
+  const std::string text = R"(# case header
+[car]
+file = "vehicles/car.toml"
+[tire]
+tir_file = "tires/t.tir"
+[thermal]
+trace_file = "/abs/temp.csv"
+[[phase]]
+name = "a"
+route = "route_csv"
+route_file = "routes/r.csv"
+trace_file = "traces/x.csv"
+[[phase]]
+name = "b"
+route = "cycle"
+route_file = "data:cycles/wltc_class3b.csv"
+)";
+  const std::string out = CaseScenarioText(text, "/base");
+  EXPECT_EQ(out.rfind("# case header\n", 0), 0u);
+  const toml::table t = toml::parse(out);
+  EXPECT_EQ(t.at_path("car.file").value_or(std::string()), "/base/vehicles/car.toml");
+  EXPECT_EQ(t.at_path("tire.tir_file").value_or(std::string()), "/base/tires/t.tir");
+  EXPECT_EQ(t.at_path("thermal.trace_file").value_or(std::string()), "/abs/temp.csv");
+  EXPECT_EQ(t.at_path("phase[0].route_file").value_or(std::string()), "/base/routes/r.csv");
+  EXPECT_EQ(t.at_path("phase[0].trace_file").value_or(std::string()), "/base/traces/x.csv");
+  EXPECT_EQ(t.at_path("phase[1].route_file").value_or(std::string()),
+            "data:cycles/wltc_class3b.csv");
 }
 
 TEST_F(Sweep, ParallelRunIsByteIdenticalToSerial) {
