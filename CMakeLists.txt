@@ -188,7 +188,9 @@ if(TIREWEAR_BUILD_TESTS)
       string(REGEX REPLACE "^test_" "" stem ${stem})
       add_test(NAME python.${stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
         -rs ${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-      set_tests_properties(python.${stem} PROPERTIES LABELS scenario TIMEOUT 1800
+      # COST: ctest starts the costliest tests first (it has no timings in a fresh build), so
+      # that these long runs overlap the many short ones rather than trail them.
+      set_tests_properties(python.${stem} PROPERTIES LABELS scenario TIMEOUT 1800 COST 1000
         ENVIRONMENT "PYTHONPATH=${TIREWEAR_PYTHON_DIR};TIREWEAR_BINARY=$<TARGET_FILE:tirewear>;TIREWEAR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TIREWEAR_DATA_DIR=${TIREWEAR_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
     endforeach()
   endif()
