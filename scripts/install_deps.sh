@@ -4,13 +4,16 @@ set -euo pipefail
 packages=(git cmake ninja-build g++ clang-format libtomlplusplus-dev libcli11-dev libfmt-dev
   nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
   python3-pandas clang libclang-rt-14-dev libnlopt-cxx-dev libpugixml-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
+  chromium chromium-driver python3-selenium)
 # python3-pandas: tests/check_csv_pandas.py reads every CSV the tool writes; clang and
 # libclang-rt-14-dev (libFuzzer, the sanitizer runtimes): the fuzz preset and test.sh's fuzz stage;
 # libnlopt-cxx-dev: the least-squares fits of tirewear fit-tire and calibrate (jobs/);
 # libpugixml-dev: GPX tracks (io/route_file);
 # pybind11-dev, python3-dev, python3-numpy: the Python module (python/, for /usr/bin/python3);
-# python3-pytest: its tests; python3-distributed: sweeps on a Dask cluster (tirewear.distributed)
+# python3-pytest: its tests; python3-distributed: sweeps on a Dask cluster (tirewear.distributed);
+# chromium, chromium-driver, python3-selenium: tests/python/test_report_browser.py opens every
+# HTML report in headless Chromium (console errors, rendered plots, screenshots)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
