@@ -25,3 +25,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
+# The HTML report's plotting libraries (vega, vega-lite, vega-embed; docs/report.md) from the npm
+# registry at the versions of the committed package-lock.json, into node_modules/ (git-ignored),
+# again whenever the lockfile is newer than the installed tree. npm from Debian's package npm.
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if ! command -v npm >/dev/null 2>&1; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq npm
+fi
+if [ ! -d "$repo/node_modules" ] || [ "$repo/package-lock.json" -nt "$repo/node_modules" ]; then
+  (cd "$repo" && npm ci --ignore-scripts --no-audit --no-fund)
+  touch "$repo/node_modules"
+fi
