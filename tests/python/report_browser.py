@@ -162,12 +162,16 @@ class PageResult:
 
 
 def artifact_dir():
-    """Where screenshots go: $TIREWEAR_ARTIFACT_DIR, else build/release/test_artifacts/report
-    in the checkout."""
+    """Where screenshots go: $TIREWEAR_ARTIFACT_DIR, else test_artifacts/report in the build
+    folder of $TIREWEAR_BINARY (ctest sets it to build/<preset>/tirewear), else
+    build/release/test_artifacts/report in the checkout."""
     value = os.environ.get("TIREWEAR_ARTIFACT_DIR", "")
     if value:
         return pathlib.Path(value)
-    return pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "test_artifacts" / "report"
+    binary = os.environ.get("TIREWEAR_BINARY", "")
+    build = pathlib.Path(binary).resolve().parent if binary else \
+        pathlib.Path(__file__).resolve().parents[2] / "build" / "release"
+    return build / "test_artifacts" / "report"
 
 
 def available():

@@ -14,7 +14,8 @@ headless Chromium (tests/python/report_browser.py, selenium + chromium-driver) a
 - every warning of summary.json is listed in #warnings by its code (the bundled R25B drum run
   warns: hardness_extrapolated, docs/warnings.md; the rear-axle runs wheel_lift);
 - a full-page screenshot PNG (> 10 kB) is kept in $TIREWEAR_ARTIFACT_DIR (default
-  build/release/test_artifacts/report/<scenario>.png).
+  test_artifacts/report/<scenario>.png in the build folder of $TIREWEAR_BINARY, which ctest
+  sets to build/<preset>/tirewear; else build/release/).
 
 A sweep's report (`tirewear sweep scenarios/r25b_load_sweep.toml --report`) draws its sweep-
 plots. The 40,000 km life scenario's report is under 3 MB; its render time (navigation start to
