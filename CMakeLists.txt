@@ -61,6 +61,19 @@ configure_file(${CMAKE_SOURCE_DIR}/cmake/default_scenario.h.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/scenarios/r25b_drum.toml)
 
+# The HTML report (jobs/report.h, docs/report.md): its own script and style are compiled in;
+# the plotting libraries (vega, vega-lite, vega-embed from npm, package-lock.json, installed by
+# scripts/install_deps.sh) are read at run time from this folder, overridden by the environment
+# variable TIREWEAR_WEB_DIR.
+set(TIREWEAR_WEB_DIR "${CMAKE_SOURCE_DIR}/node_modules" CACHE PATH
+  "Folder of the report's npm libraries (node_modules of the source tree)")
+file(READ ${CMAKE_SOURCE_DIR}/web/report.js TIREWEAR_REPORT_JS)
+file(READ ${CMAKE_SOURCE_DIR}/web/report.css TIREWEAR_REPORT_CSS)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/report_template.h.in
+  ${CMAKE_BINARY_DIR}/generated/tirewear/report_template.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/web/report.js ${CMAKE_SOURCE_DIR}/web/report.css)
+
 # One library per package, in dependency order (docs/architecture.md). Each package gets its
 # own include directory (a link to src/tirewear/<pkg> under build/include/<pkg>/tirewear/), and
 # a library sees only its own and those of the packages it links: an upward include, say
@@ -99,6 +112,8 @@ foreach(pkg ${TIREWEAR_PACKAGES})
 endforeach()
 # The car's route files may name the external data directory ("data:cycles/...", io/scenario_file.cc).
 target_compile_definitions(tirewear_io PRIVATE TIREWEAR_DEFAULT_DATA_DIR="${TIREWEAR_DATA_DIR}")
+target_include_directories(tirewear_jobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(tirewear_jobs PRIVATE TIREWEAR_DEFAULT_WEB_DIR="${TIREWEAR_WEB_DIR}")
 add_library(tirewear_core INTERFACE)
 target_link_libraries(tirewear_core INTERFACE tirewear_jobs)
 

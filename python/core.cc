@@ -31,6 +31,7 @@
 #include "tirewear/io/sweep_file.h"
 #include "tirewear/io/tir_file.h"
 #include "tirewear/jobs/calibration.h"
+#include "tirewear/jobs/report.h"
 #include "tirewear/jobs/sweep.h"
 #include "tirewear/jobs/tire_fit.h"
 #include "tirewear/sim/figures.h"
@@ -202,7 +203,8 @@ py::dict RunDict(const RunOutput& o) {
 py::dict RunHandle(const ScenarioHandle& h, bool timeseries) {
   sim::Scenario s = h.scenario;
   if (!timeseries) s.output.timeseries_rate = 0.0;
-  const io::ResultOptions files = io::ResultOptionsFor(s);
+  io::ResultOptions files = io::ResultOptionsFor(s);
+  files.scenario_text = io::WriteScenario(s);  // scenario.toml, as `tirewear run` writes it
   RunOutput o;
   {
     py::gil_scoped_release release;
@@ -392,6 +394,14 @@ PYBIND11_MODULE(_core, m) {
       py::arg("text"), py::arg("source"), py::arg("values"), py::arg("mode"), py::arg("figure"),
       py::arg("goal"));
   m.def("run", &RunHandle, py::arg("scenario"), py::arg("timeseries") = true);
+  // The HTML report of a result folder (jobs/report.h): the page as text.
+  m.def(
+      "report_html",
+      [](const std::string& results_dir) {
+        py::gil_scoped_release release;
+        return jobs::ReportHtml(results_dir);
+      },
+      py::arg("results_dir"));
 
   m.def(
       "parse_sweep",

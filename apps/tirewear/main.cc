@@ -1,12 +1,15 @@
 // tirewear: command-line front end.
-//   tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]
+//   tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario] [--report]
 //   tirewear calibrate SCENARIO (--phase NAME --mass-g M | --projected-mass-g M)
 //                      [--write FILE] [--output DIR] [--no-timeseries]
 //   tirewear calibrate SCENARIO --measurements FILE [--output DIR]
-//   tirewear sweep SCENARIO [--threads N] [--output DIR]
+//   tirewear sweep SCENARIO [--threads N] [--output DIR] [--report]
 //   tirewear sweep SCENARIO --dask ADDRESS [--output DIR] [--resume] [--case-timeout S]
 //   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
+//   tirewear report RESULTS_DIR [--output FILE.html]
 //   tirewear --version | --help | SUBCOMMAND --help
+// `report` (and `run --report`, `sweep --report`) writes the result folder's HTML report
+// (jobs/report.h, docs/report.md); `run` also writes the resolved scenario, scenario.toml.
 // With no SCENARIO, `run` uses the embedded default (scenarios/r25b_drum.toml).
 // Exit codes: 0 success, 1 runtime failure (also: another run holds the output folder's lock,
 // or an output path is a symlink), 2 bad input or a usage error (the message names file,
@@ -43,6 +46,7 @@
 #include "tirewear/io/tir_file.h"
 #include "tirewear/jobs/abrasion_index.h"
 #include "tirewear/jobs/calibration.h"
+#include "tirewear/jobs/report.h"
 #include "tirewear/jobs/sweep.h"
 #include "tirewear/jobs/tir_export.h"
 #include "tirewear/jobs/tire_fit.h"
@@ -98,22 +102,45 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-/// Runs the scenario with a progress line and publishes its result files as one set.
-sim::RunResult RunWithProgress(const sim::Scenario& s, io::ResultSet& set) {
-  const io::ResultOptions files = io::ResultOptionsFor(s);
+/// Runs the scenario with a progress line and publishes its result files as one set, with
+/// scenario.toml (the resolved scenario) and, when `report` is set, report.html.
+sim::RunResult RunWithProgress(const sim::Scenario& s, io::ResultSet& set, bool report = false) {
+  io::ResultOptions files = io::ResultOptionsFor(s);
+  files.scenario_text = io::WriteScenario(s);
   ProgressLine progress(s.output.progress);
   sim::RunOptions opt;
   opt.record_timeseries = files.timeseries;
   opt.progress = [&](double f, const std::string& where) { progress(f, where); };
   sim::RunResult r = sim::RunScenario(s, opt);
   progress.Clear();
-  io::AddResults(r, set, files);
+  const auto list = io::ResultFiles(r, files);
+  for (const auto& [name, text] : list) set.Add(name, text);
+  if (report) {
+    // The report of the files just added, into the same set (so the set stays whole); when it
+    // fails (the plotting libraries missing) the run's files are still published.
+    jobs::ReportFiles rf;
+    rf.dir = set.target();
+    for (const auto& [name, text] : list) {
+      if (name == "summary.json") rf.summary_json = text;
+      if (name == "wear_profile.csv") rf.wear_profile_csv = text;
+      if (name == "timeseries.csv") rf.timeseries_csv = text;
+      if (name == "scenario.toml") rf.scenario_toml = text;
+    }
+    std::string html;
+    try {
+      html = jobs::ReportHtmlFromFiles(rf);
+    } catch (...) {
+      set.Publish();
+      throw;
+    }
+    set.Add("report.html", html);
+  }
   set.Publish();
   return r;
 }
 
-int RunCommand(const std::string& scenario_path, std::string output, bool dump,
-               bool no_timeseries) {
+int RunCommand(const std::string& scenario_path, std::string output, bool dump, bool no_timeseries,
+               bool report) {
   sim::Scenario s = LoadScenario(scenario_path);
   if (no_timeseries) s.output.timeseries_rate = 0.0;
   if (dump) {
@@ -122,8 +149,9 @@ int RunCommand(const std::string& scenario_path, std::string output, bool dump,
   }
   if (output.empty()) output = s.output.directory;
   io::ResultSet set(output);  // the lock, taken now: a second run into `output` fails at once
-  const sim::RunResult r = RunWithProgress(s, set);
+  const sim::RunResult r = RunWithProgress(s, set, report);
   std::cout << io::SummaryTable(r) << io::WarningSummary(r) << "results: " << output << "\n";
+  if (report) std::cout << "report: " << output << "/report.html\n";
   return 0;
 }
 
@@ -174,7 +202,7 @@ int CalibrateMeasurementsCommand(const std::string& scenario_path, const std::st
   return 0;
 }
 
-int SweepCommand(const std::string& scenario_path, int threads, std::string output) {
+int SweepCommand(const std::string& scenario_path, int threads, std::string output, bool report) {
   const io::SweepSpec spec = io::ReadSweepFile(scenario_path);
   // The cases' own names end in _caseNNN; the sweep is named after the file's scenario.
   if (output.empty()) output = "results/" + spec.name + "_sweep";
@@ -196,6 +224,18 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
     }
     std::cerr << "tirewear: " << r.failed << " of " << n << " cases failed\n";
   }
+  if (report) {
+    // Written beside sweep.csv once the sweep's set is published (jobs::RunSweep publishes).
+    jobs::ReportOptions options;
+    options.ranking_figure = spec.figure;
+    std::cout << "report: " << jobs::WriteReport(output, "", options) << "\n";
+  }
+  return 0;
+}
+
+/// tirewear report: the HTML report of a result folder (jobs/report.h).
+int ReportCommand(const std::string& dir, const std::string& output) {
+  std::cout << "report: " << jobs::WriteReport(dir, output) << "\n";
   return 0;
 }
 
@@ -361,16 +401,18 @@ int ExportTirCommand(const std::string& scenario_path, const std::string& output
 /// The usage lines printed with a usage error (CLI11's own message comes first).
 constexpr const char* kUsage =
     "usage: tirewear run [SCENARIO] [--output DIR] [--no-timeseries] [--dump-scenario]\n"
+    "                    [--report]\n"
     "       tirewear calibrate SCENARIO (--phase NAME --mass-g G | --projected-mass-g G)\n"
     "                          [--write FILE] [--output DIR] [--no-timeseries]\n"
     "       tirewear calibrate SCENARIO --measurements FILE [--output DIR]\n"
-    "       tirewear sweep SCENARIO [--threads N] [--output DIR]\n"
+    "       tirewear sweep SCENARIO [--threads N] [--output DIR] [--report]\n"
     "       tirewear sweep SCENARIO --dask ADDRESS [--output DIR] [--resume] [--case-timeout S]\n"
     "       tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]\n"
     "       tirewear fit-tire FILE.tir [--pressure-kpa P] [--tread-depth-mm H] [--shore-a S]\n"
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
     "       tirewear export-tir SCENARIO --output FILE.tir [--load-n FNOMIN] [--pressure-kpa P]\n"
     "                           [--temperature-c T] [--speed-kmh V]\n"
+    "       tirewear report RESULTS_DIR [--output FILE.html]\n"
     "       tirewear --version | --help | SUBCOMMAND --help\n";
 
 int UsageError(const std::string& what) {
@@ -387,7 +429,7 @@ int main(int argc, char** argv) {
   app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input or usage error.");
 
   std::string run_scenario, run_output;
-  bool dump = false, run_no_ts = false;
+  bool dump = false, run_no_ts = false, run_report = false;
   CLI::App* run =
       app.add_subcommand("run", "run a scenario (default: the embedded R25B drum test)");
   run->add_option("scenario", run_scenario,
@@ -400,6 +442,8 @@ int main(int argc, char** argv) {
   run->add_flag("--dump-scenario", dump,
                 "print the fully resolved scenario (SI values in the keys' file units, with "
                 "each key's description) and exit");
+  run->add_flag("--report", run_report,
+                "also write report.html, the HTML report of the results (docs/report.md)");
 
   std::string cal_scenario, cal_phase, cal_write, cal_output;
   double cal_mass = 0.0, cal_projected = 0.0;
@@ -445,6 +489,9 @@ int main(int argc, char** argv) {
           ->check(CLI::PositiveNumber);
   sweep->add_option("--output,-o", sweep_output,
                     "result directory (default: results/<scenario name>_sweep)");
+  bool sweep_report = false;
+  CLI::Option* sweep_report_opt = sweep->add_flag(
+      "--report", sweep_report, "also write report.html, the sweep's HTML report (docs/report.md)");
   std::string sweep_dask;
   bool sweep_resume = false;
   double sweep_case_timeout = 0.0;
@@ -499,6 +546,14 @@ int main(int argc, char** argv) {
                   "file for the fitted [tire], [contact_patch], [friction], [rubber] sections")
       ->required();
 
+  std::string report_dir, report_output;
+  CLI::App* rep = app.add_subcommand(
+      "report", "write the HTML report of a result folder (of run or sweep; docs/report.md)");
+  rep->add_option("results_dir", report_dir, "result folder (of tirewear run or sweep)")
+      ->required();
+  rep->add_option("--output,-o", report_output,
+                  "the HTML file to write (default: RESULTS_DIR/report.html)");
+
   std::string exp_scenario, exp_output;
   double exp_load = 0.0, exp_pressure = 0.0, exp_temperature = std::nan(""), exp_speed = 0.0;
   CLI::App* exp = app.add_subcommand(
@@ -529,7 +584,8 @@ int main(int argc, char** argv) {
     return UsageError(e.what());
   }
   try {
-    if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts);
+    if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts, run_report);
+    if (rep->parsed()) return ReportCommand(report_dir, report_output);
     if (cal->parsed()) {
       if (cal_meas_opt->count() > 0) {
         return CalibrateMeasurementsCommand(cal_scenario, cal_measurements, cal_output);
@@ -549,13 +605,18 @@ int main(int argc, char** argv) {
               "--threads and --dask exclude each other (on a cluster each worker "
               "runs its cases; start workers with --nthreads)");
         }
+        if (sweep_report_opt->count() > 0) {
+          return UsageError(
+              "--report and --dask exclude each other (run tirewear report on "
+              "the sweep's folder afterwards)");
+        }
         return DaskSweepCommand(sweep_scenario, sweep_dask, sweep_output, sweep_resume,
                                 sweep_case_timeout);
       }
       if (sweep_resume_opt->count() > 0 || sweep_timeout_opt->count() > 0) {
         return UsageError("--resume and --case-timeout need --dask");
       }
-      return SweepCommand(sweep_scenario, sweep_threads, sweep_output);
+      return SweepCommand(sweep_scenario, sweep_threads, sweep_output, sweep_report);
     }
     if (ai->parsed()) return AbrasionIndexCommand(ai_candidate, ai_reference, ai_output);
     if (fit->parsed()) {

@@ -38,6 +38,7 @@ __all__ = [
     "calibrate",
     "calibrate_measurements",
     "fit_tire",
+    "report",
 ]
 
 
@@ -388,3 +389,24 @@ def fit_tire(tir_path, pressure_kpa=0.0, tread_depth_mm=8.0, shore_a=65.0, write
         with open(write, "w", encoding="utf-8") as f:
             f.write(d["toml"])
     return d
+
+
+def report(results_dir, output=None):
+    """Writes the HTML report of a result folder (a run's or a sweep's, as written by
+    Result.write, `tirewear run` or `tirewear sweep`) to `output` (default
+    results_dir/report.html), as `tirewear report` does; returns the path written. The page
+    is self-contained and opens offline (docs/report.md). Raises InputError for a missing or
+    broken result file, RuntimeError when the plotting libraries are not installed
+    (scripts/install_deps.sh)."""
+    results_dir = os.fspath(results_dir)
+    path = os.fspath(output) if output is not None else os.path.join(results_dir, "report.html")
+    html = _core.report_html(results_dir)
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    tmp = os.path.join(folder, f".{os.path.basename(path)}.tmp-{os.getpid()}")
+    with open(tmp, "w", encoding="utf-8", newline="") as f:
+        f.write(html)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    return path

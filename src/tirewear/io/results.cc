@@ -389,6 +389,7 @@ std::vector<std::pair<std::string, std::string>> ResultFiles(const RunResult& r,
   if (options.timeseries) files.emplace_back("timeseries.csv", TimeseriesCsv(r));
   files.emplace_back("wear_profile.csv", WearProfileCsv(r));
   files.emplace_back("summary.json", SummaryJson(r));
+  if (!options.scenario_text.empty()) files.emplace_back("scenario.toml", options.scenario_text);
   return files;
 }
 

@@ -12,6 +12,10 @@
 //                     output.timeseries_rate_hz = 0 (ResultOptions::timeseries)
 //   wear_profile.csv  one row per tire and strip: tire, strip, y_mm, worn_depth_mm,
 //                     projected_wear_g_per_mm, sector_0_mm ... sector_<n-1>_mm
+//   scenario.toml     the resolved scenario (io::WriteScenario), when
+//                     ResultOptions::scenario_text is set (tirewear run and the Python module
+//                     set it; a sweep's case_NNN/scenario.toml is the case's own text)
+//   report.html       with `run --report` only: the HTML report (jobs/report.h)
 // Both CSV files are plain: one header row, then data (no comment lines), so that pandas'
 // read_csv and Python's csv.DictReader read them with default options; a text field holding a
 // comma, a quote or a line break is quoted (RFC 4180). Numbers are printed with "{:.9g}", so
@@ -44,11 +48,15 @@ struct ResultOptions {
   /// Write timeseries.csv; false when output.timeseries_rate_hz = 0 (the run then records no
   /// rows either: sim::RunOptions::record_timeseries = false).
   bool timeseries = true;
+  /// The run's resolved scenario (WriteScenario); when non-empty it is written as
+  /// scenario.toml, so that the folder's report (jobs/report.h) shows what ran.
+  std::string scenario_text;
 };
 /// What the run's [output] asks for: timeseries only when output.timeseries_rate_hz > 0.
 ResultOptions ResultOptionsFor(const sim::Scenario& s);
 /// The result files of a run as (name, contents): timeseries.csv (if asked), wear_profile.csv,
-/// summary.json. AddResults adds these; the Python module returns them.
+/// summary.json, scenario.toml (if options.scenario_text is set). AddResults adds these; the Python
+/// module returns them.
 std::vector<std::pair<std::string, std::string>> ResultFiles(const RunResult& r,
                                                              const ResultOptions& options = {});
 /// Adds summary.json, wear_profile.csv and (if asked) timeseries.csv to the set, under
