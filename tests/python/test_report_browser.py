@@ -25,6 +25,12 @@ render time to the artefact folder's measurements.json -- not asserted (no timed
 The harness is itself checked on hand-made pages built from the installed Vega libraries: a
 plot whose spec fails and a plot with no data must both fail it.
 
+Open generator issue (found by this test, 2026-12-24, commit 7f4508f): every report of a run
+with warnings says "Warnings (0) / no warnings" with no li.tw-warning although summary.json
+lists them: jobs/report.cc calls WarningsSection(WarningItems(..., &nwarn), nwarn), and C++
+leaves the order of evaluating the arguments open (GCC reads nwarn, 0, first). Not worked
+around here: the warning checks fail until the generator counts before the call.
+
 Scenarios naming "data:" files (directly or through their sweep base) skip, saying so, when
 the data folder (TIREWEAR_DATA_DIR) is absent. The runs go two at a time (the CI's 2 cores).
 """
@@ -138,13 +144,9 @@ def _open(runs, browser, measurements, name):
     return page, folder
 
 
-def _summary_values(summary):
-    """{(tire or "all_tires", "PHASE.FIELD"): value} of every numeric field of every phase and
-    total in summary.json."""
+def _blocks_values(blocks):
+    """{(block name, "PHASE.FIELD"): value} of every numeric field of every phase and total."""
     out = {}
-    blocks = [(t["name"], t) for t in summary["tires"]]
-    if "all_tires" in summary:
-        blocks.append(("all_tires", summary["all_tires"]))
     for tire, block in blocks:
         for phase in list(block["phases"]) + [block["total"]]:
             for field, value in phase.items():
@@ -153,17 +155,34 @@ def _summary_values(summary):
     return out
 
 
+def _summary_values(summary):
+    """({(tire or "all_tires", "PHASE.FIELD"): value} of every numeric field of every phase and
+    total in summary.json, the keys a table must show). A single tire's all_tires block repeats
+    the tire (the report shows one table then): not required where its every value equals the
+    tire's."""
+    values = _blocks_values([(t["name"], t) for t in summary["tires"]])
+    required = set(values)
+    if "all_tires" in summary:
+        all_tires = _blocks_values([("all_tires", summary["all_tires"])])
+        values.update(all_tires)
+        only = summary["tires"][0]["name"] if len(summary["tires"]) == 1 else None
+        if not (only and all(values.get((only, k)) == v for (_, k), v in all_tires.items())):
+            required |= set(all_tires)
+    return values, required
+
+
 def _check_tables(page, summary, name):
-    expected = _summary_values(summary)
+    """Every td[data-key] equals summary.json at its key; every required key has its cell."""
+    values, required = _summary_values(summary)
     seen = {}
     for c in page.cells:
         k = (c["tire"], c["key"])
         assert k not in seen, f"{name}: cell {k} twice"
-        assert k in expected, f"{name}: cell {k} has no numeric value in summary.json"
+        assert k in values, f"{name}: cell {k} has no numeric value in summary.json"
         assert c["value"] is not None, f"{name}: cell {k} has no data-value"
-        assert float(c["value"]) == expected[k], f"{name}: {k}: report {c['value']} != summary.json {expected[k]!r}"
+        assert float(c["value"]) == values[k], f"{name}: {k}: report {c['value']} != summary.json {values[k]!r}"
         seen[k] = c["value"]
-    missing = sorted(set(expected) - set(seen))
+    missing = sorted(required - set(seen))
     assert not missing, f"{name}: {len(missing)} summary.json values have no table cell, e.g. {missing[:5]}"
 
 
