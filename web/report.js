@@ -8,6 +8,13 @@
   "use strict";
   var data = JSON.parse(document.getElementById("tw-data").textContent);
   var WIDTH = 560;
+  var TIRE_WIDTH = 440;  // two per row (profile, depth map) at a laptop's width
+  // Axis labels of an ordinal axis of n values: every k-th, about 12 in all.
+  function sparseLabels(n) {
+    var k = Math.max(1, Math.ceil(n / 12));
+    return {labelAngle: 0, labelExpr: k > 1 ? "datum.value % " + k + " === 0 ? datum.label : ''"
+                                             : "datum.label"};
+  }
   var HEIGHT = 220;
   // A print-safe look: dark text, light grid, colour-blind-safe categorical colours, and
   // sequential scales (viridis, blues) that stay ordered in grey.
@@ -41,7 +48,7 @@
   (data.tires || []).forEach(function (t) {
     var profile = t.y_mm.map(function (y, i) { return {y_mm: y, depth: t.worn_depth_mm[i]}; });
     specs["profile-" + t.id] = base({
-      width: WIDTH, height: HEIGHT,
+      width: TIRE_WIDTH, height: HEIGHT,
       data: {values: profile},
       mark: {type: "line", point: true, color: "#1f4e79"},
       encoding: {
@@ -56,15 +63,16 @@
         cells.push({strip: strip, sector: sector, y_mm: t.y_mm[strip], depth: d});
       });
     });
+    var nsectors = t.sector_depth_mm.length ? t.sector_depth_mm[0].length : 0;
     specs["depthmap-" + t.id] = base({
-      width: WIDTH, height: HEIGHT,
+      width: TIRE_WIDTH, height: HEIGHT,
       data: {values: cells},
       mark: {type: "rect"},
       encoding: {
         x: {field: "sector", type: "ordinal", title: "sector (around the circumference)",
-            axis: {labelOverlap: true, labelAngle: 0}},
+            axis: sparseLabels(nsectors)},
         y: {field: "strip", type: "ordinal", title: "strip (across the tread)", sort: "descending",
-            axis: {labelOverlap: true}},
+            axis: sparseLabels(t.y_mm.length)},
         color: {field: "depth", type: "quantitative", title: "worn depth [mm]",
                 scale: {scheme: "viridis", reverse: true}},
         tooltip: [{field: "strip"}, {field: "sector"}, {field: "y_mm", title: "y [mm]"},
@@ -149,10 +157,17 @@
     g.channels.forEach(function (c) { if (units.indexOf(c.unit) < 0) units.push(c.unit); });
     var panels = units.map(function (u) {
       var rows = [];
+      var mine = g.channels.filter(function (c) { return c.unit === u; });
+      // One channel: its own name on the axis; several: the group's.
+      var ytitle = withUnit(mine.length === 1 ? mine[0].label : g.title.toLowerCase(), u);
       g.channels.forEach(function (c) {
         if (c.unit !== u) return;
+        var p = 0;
         for (var i = 0; i < c.t.length; i++) {
-          rows.push({t: c.t[i] / tdiv, v: c.v[i], channel: c.name});
+          // The phase of the sample (samples in time order): a line never joins two phases,
+          // so the time between them (unrecorded) is not drawn as data.
+          while (p + 1 < phases.length && c.t[i] > phases[p].t1) p++;
+          rows.push({t: c.t[i] / tdiv, v: c.v[i], channel: c.name, phase: p});
         }
       });
       var line = {
@@ -160,9 +175,10 @@
         mark: {type: "line", strokeWidth: 1.2, clip: true},
         encoding: {
           x: {field: "t", type: "quantitative", title: ttitle},
-          y: {field: "v", type: "quantitative", title: withUnit(g.title.toLowerCase(), u),
+          y: {field: "v", type: "quantitative", title: ytitle,
               scale: {zero: false}},
           color: {field: "channel", type: "nominal", title: "channel"},
+          detail: {field: "phase", type: "nominal"},
           tooltip: [{field: "channel"}, {field: "t", title: ttitle}, {field: "v", title: u || "value"}]
         }
       };
@@ -189,7 +205,8 @@
           encoding: {
             x: {field: "x", type: numeric ? "quantitative" : "nominal", title: k,
                 scale: numeric ? {zero: false} : undefined},
-            y: {field: "y", type: "quantitative", title: f.figure, scale: {zero: false}},
+            y: {field: "y", type: "quantitative", title: withUnit(f.figure, f.unit),
+                scale: {zero: false}},
             tooltip: [{field: "case"}, {field: "x", title: k}, {field: "y", title: f.figure}]
           }
         };

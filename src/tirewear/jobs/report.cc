@@ -156,6 +156,10 @@ Label LabelOf(const std::string& name) {
                                                                           {"_mg_per_s", "mg/s"},
                                                                           {"_g_per_mm", "g/mm"},
                                                                           {"_m_per_s2", "m/s²"},
+                                                                          {"_ms2", "m/s²"},
+                                                                          {"_degs", "deg/s"},
+                                                                          {"_1pm", "1/m"},
+                                                                          {"_nm", "N m"},
                                                                           {"_shore_a", "Shore A"},
                                                                           {"_mm3", "mm³"},
                                                                           {"_kmh", "km/h"},
@@ -380,8 +384,18 @@ std::string WarningItems(const Json& summary, const std::string& file, const std
     const std::string message =
         Member(ws[i], "message", where + ".message", file, Json::value_t::string)
             .get<std::string>();
-    out += fmt::format("<li class=\"tw-warning\" data-code=\"{}\"><code>{}</code> {}{}</li>\n",
-                       HtmlEscape(code), HtmlEscape(code), HtmlEscape(prefix), HtmlEscape(message));
+    std::string place = ws[i].contains("where") && ws[i]["where"].is_string()
+                            ? ws[i]["where"].get<std::string>()
+                            : std::string();
+    if (ws[i].contains("count") && ws[i]["count"].is_number_integer()) {
+      const auto n = ws[i]["count"].get<long long>();
+      place += fmt::format("{}{} step{}", place.empty() ? "" : ", ", n, n == 1 ? "" : "s");
+    }
+    out += fmt::format(
+        "<li class=\"tw-warning\" data-code=\"{}\"><code>{}</code> {}{}{}</li>\n", HtmlEscape(code),
+        HtmlEscape(code), HtmlEscape(prefix),
+        place.empty() ? "" : "<span class=\"tw-where\">" + HtmlEscape(place) + ":</span> ",
+        HtmlEscape(message));
     ++*count;
   }
   return out;
@@ -454,7 +468,8 @@ void RunPage(const ReportFiles& f, Page* page) {
       HtmlEscape(scenario), HtmlEscape(summary.value("rig", "?")),
       HtmlEscape(summary.value("tire_model", "?")), HtmlEscape(f.dir));
   int nwarn = 0;
-  body += WarningsSection(WarningItems(summary, sfile, "", &nwarn), nwarn);
+  const std::string items = WarningItems(summary, sfile, "", &nwarn);  // counts nwarn first
+  body += WarningsSection(items, nwarn);
 
   body += "<section id=\"summary\">\n<h2>Summary per tire and phase</h2>\n";
   std::vector<std::string> names;
@@ -553,7 +568,9 @@ void RunPage(const ReportFiles& f, Page* page) {
       Json ch;
       ch["name"] = name;
       const std::size_t dot = name.rfind('.');
-      ch["unit"] = LabelOf(dot == std::string::npos ? name : name.substr(dot + 1)).unit;
+      const Label label = LabelOf(dot == std::string::npos ? name : name.substr(dot + 1));
+      ch["label"] = label.text;
+      ch["unit"] = label.unit;
       Json tj = Json::array(), vj = Json::array();
       for (std::size_t k : DecimateMinMax(v)) {
         if (!std::isfinite(v[k])) continue;
@@ -620,7 +637,18 @@ void SweepPage(const std::string& dir, const ReportOptions& o, Page* page) {
   const std::string scen_file = dir + "/case_000/scenario.toml";
   const std::string scenario_text =
       Exists(scen_file) ? ReadResultFile(scen_file, "a scenario file (TOML)") : std::string();
-  const std::string title = std::filesystem::path(dir).filename().string();
+  // The title: the cases' scenario name without its _caseNNN (jobs/sweep.h), else the folder's.
+  std::string title = std::filesystem::path(dir).filename().string();
+  if (Exists(dir + "/case_000/summary.json")) {
+    const Json s0 = ParseJson(ReadResultFile(dir + "/case_000/summary.json", "a run summary"),
+                              dir + "/case_000/summary.json");
+    if (s0.is_object() && s0.contains("scenario") && s0["scenario"].is_string()) {
+      title = s0["scenario"].get<std::string>();
+      if (title.size() > 8 && title.compare(title.size() - 8, 8, "_case000") == 0) {
+        title.resize(title.size() - 8);
+      }
+    }
+  }
   page->title = title;
   Json& data = page->data;
   data["kind"] = "sweep";
