@@ -18,18 +18,18 @@ headless Chromium (tests/python/report_browser.py, selenium + chromium-driver) a
   sets to build/<preset>/tirewear; else build/release/).
 
 A sweep's report (`tirewear sweep scenarios/r25b_load_sweep.toml --report`) draws its sweep-
-plots. The 40,000 km life scenario's report is under 3 MB; its render time (navigation start to
-data-rendered, performance.now()) is measured, printed and written with every report's size and
-render time to the artefact folder's measurements.json -- not asserted (no timed unit tests).
+plots. The 40,000 km life scenario's report is under 3 MB, and so is that of its variant with a
+10 Hz time series (about 50,000 rows, decimated for display); their render time (navigation
+start to data-rendered, performance.now()) is measured and printed, and written with every
+report's size and render time to the artefact folder's measurements.json -- not asserted (no
+timed unit tests).
 
 The harness is itself checked on hand-made pages built from the installed Vega libraries: a
 plot whose spec fails and a plot with no data must both fail it.
 
-Open generator issue (found by this test, 2026-12-24, commit 7f4508f): every report of a run
-with warnings says "Warnings (0) / no warnings" with no li.tw-warning although summary.json
-lists them: jobs/report.cc calls WarningsSection(WarningItems(..., &nwarn), nwarn), and C++
-leaves the order of evaluating the arguments open (GCC reads nwarn, 0, first). Not worked
-around here: the warning checks fail until the generator counts before the call.
+Generator issue this test found (2026-12-24, commit 7f4508f, fixed in 8c7d29e): the reports of
+runs with warnings said "Warnings (0) / no warnings" (jobs/report.cc passed the warning count
+to WarningsSection in the same call that counted them; C++ leaves the argument order open).
 
 Scenarios naming "data:" files (directly or through their sweep base) skip, saying so, when
 the data folder (TIREWEAR_DATA_DIR) is absent. The runs go two at a time (the CI's 2 cores).
@@ -52,7 +52,22 @@ import report_browser  # noqa: E402
 ROOT = pathlib.Path(os.environ.get("TIREWEAR_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
 LIFE = "passenger_car_r117_life"
+LIFE_TS = "life_timeseries"
 SWEEP = "r25b_load_sweep"
+# The life scenario with a 10 Hz time series: a sweep file with only a base runs the base with
+# the file's own sections laid over it (README "Sweeps"); its file keys resolve from this file.
+LIFE_TIMESERIES = """[scenario]
+name = "life_timeseries"
+
+[output]
+timeseries_rate_hz = 10.0
+
+[car]
+file = "{car}"
+
+[sweep]
+base = "{base}"
+"""
 MAX_LIFE_REPORT_BYTES = 3_000_000  # issue 14: a 40,000 km projection's report under a few MB
 MIN_SCREENSHOT_BYTES = 10_000
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -97,10 +112,16 @@ def runs(tmp_path_factory, tirewear_binary, data_dir):
         if data_dir is None and uses_data_dir(s):
             continue
         jobs[s.stem] = [tirewear_binary, "run", s, "--report", "--output", out / s.stem]
+    # The life scenario writes no timeseries.csv (timeseries_rate_hz = 0); its variant at 10 Hz
+    # (about 50,000 rows, 29 MB) is the large run whose time series the report decimates.
+    life_ts = out / "life_timeseries.toml"
+    life_ts.write_text(LIFE_TIMESERIES.format(base=ROOT / "scenarios" / f"{LIFE}.toml",
+                                              car=ROOT / "scenarios" / "vehicles" / "c_segment_car.toml"))
+    jobs[LIFE_TS] = [tirewear_binary, "run", life_ts, "--report", "--output", out / LIFE_TS]
     jobs["sweep:" + SWEEP] = [tirewear_binary, "sweep", ROOT / "scenarios" / f"{SWEEP}.toml",
                               "--threads", "1", "--report", "--output", out / f"{SWEEP}_sweep"]
     # The slow ones first so that the pool's two workers finish together.
-    order = sorted(jobs, key=lambda n: (not n.startswith("rear_axle") and n != LIFE, n))
+    order = sorted(jobs, key=lambda n: (not n.startswith("rear_axle") and not n.startswith(LIFE), n))
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
         futures = {n: pool.submit(_run, jobs[n], env) for n in order}
         done = {n: f.result() for n, f in futures.items()}
@@ -242,12 +263,17 @@ def test_sweep_report(runs, browser, measurements):
         assert p.data_marks > 0, f"{name}: {p.name} draws nothing"
 
 
-def test_life_report_size_and_render_time(runs, browser, measurements):
-    """The 40,000 km projection's report stays under 3 MB; its render time is printed."""
-    page, folder = _open(runs, browser, measurements, LIFE)
-    print(f"{LIFE}: report.html {page.page_bytes} bytes, rendered in {page.render_ms} ms "
+@pytest.mark.parametrize("name", [LIFE, LIFE_TS])
+def test_life_report_size_and_render_time(runs, browser, measurements, name):
+    """The 40,000 km projection's report stays under 3 MB, also with a 10 Hz time series (the
+    decimated one); its render time is printed, and the time-series plots are drawn."""
+    page, folder = _open(runs, browser, measurements, name)
+    print(f"{name}: report.html {page.page_bytes} bytes, rendered in {page.render_ms} ms "
           f"(performance.now() at data-rendered), {len(page.plots)} plots")
-    assert page.page_bytes < MAX_LIFE_REPORT_BYTES, f"{LIFE}: report.html is {page.page_bytes} bytes"
+    assert page.page_bytes < MAX_LIFE_REPORT_BYTES, f"{name}: report.html is {page.page_bytes} bytes"
+    if name == LIFE_TS:
+        assert (folder / "timeseries.csv").is_file()
+        assert any(p.name.startswith("ts-") for p in page.plots), page.plot_names
 
 
 def test_report_command_is_byte_identical(runs, tirewear_binary, tmp_path, data_dir):
