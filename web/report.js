@@ -64,6 +64,12 @@
       });
     });
     var nsectors = t.sector_depth_mm.length ? t.sector_depth_mm[0].length : 0;
+    var dmin = Infinity, dmax = -Infinity;
+    cells.forEach(function (c) { dmin = Math.min(dmin, c.depth); dmax = Math.max(dmax, c.depth); });
+    var depthScale = {scheme: "viridis", reverse: true};
+    // A uniform map (a whole-patch wear law wears every cell alike): the scale from 0 to it,
+    // so that the legend reads its value rather than a degenerate range.
+    if (cells.length && !(dmax > dmin)) depthScale.domain = [Math.min(0, dmin), dmax > 0 ? dmax : 1];
     specs["depthmap-" + t.id] = base({
       width: TIRE_WIDTH, height: HEIGHT,
       data: {values: cells},
@@ -74,7 +80,7 @@
         y: {field: "strip", type: "ordinal", title: "strip (across the tread)", sort: "descending",
             axis: sparseLabels(t.y_mm.length)},
         color: {field: "depth", type: "quantitative", title: "worn depth [mm]",
-                scale: {scheme: "viridis", reverse: true}},
+                scale: depthScale},
         tooltip: [{field: "strip"}, {field: "sector"}, {field: "y_mm", title: "y [mm]"},
                   {field: "depth", title: "depth [mm]"}]
       }
