@@ -6,7 +6,7 @@
 //   tirewear sweep SCENARIO [--threads N] [--output DIR] [--report]
 //   tirewear sweep SCENARIO --dask ADDRESS [--output DIR] [--resume] [--case-timeout S]
 //   tirewear abrasion-index CANDIDATE --reference REFERENCE [--output DIR]
-//   tirewear report RESULTS_DIR [--output FILE.html]
+//   tirewear report RESULTS_DIR [--output FILE.html] [--figure NAME]...
 //   tirewear --version | --help | SUBCOMMAND --help
 // `report` (and `run --report`, `sweep --report`) writes the result folder's HTML report
 // (jobs/report.h, docs/report.md); `run` also writes the resolved scenario, scenario.toml.
@@ -228,14 +228,19 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
     // Written beside sweep.csv once the sweep's set is published (jobs::RunSweep publishes).
     jobs::ReportOptions options;
     options.ranking_figure = spec.figure;
-    std::cout << "report: " << jobs::WriteReport(output, "", options) << "\n";
+    const std::string written = jobs::WriteReport(output, "", options);
+    std::cout << "report: " << written << "\n";
   }
   return 0;
 }
 
 /// tirewear report: the HTML report of a result folder (jobs/report.h).
-int ReportCommand(const std::string& dir, const std::string& output) {
-  std::cout << "report: " << jobs::WriteReport(dir, output) << "\n";
+int ReportCommand(const std::string& dir, const std::string& output,
+                  const std::vector<std::string>& figures) {
+  jobs::ReportOptions options;
+  options.figures = figures;
+  const std::string written = jobs::WriteReport(dir, output, options);
+  std::cout << "report: " << written << "\n";
   return 0;
 }
 
@@ -412,7 +417,7 @@ constexpr const char* kUsage =
     "                         [--carcass-of SCENARIO --load-n F] --write TIRE.toml\n"
     "       tirewear export-tir SCENARIO --output FILE.tir [--load-n FNOMIN] [--pressure-kpa P]\n"
     "                           [--temperature-c T] [--speed-kmh V]\n"
-    "       tirewear report RESULTS_DIR [--output FILE.html]\n"
+    "       tirewear report RESULTS_DIR [--output FILE.html] [--figure NAME]...\n"
     "       tirewear --version | --help | SUBCOMMAND --help\n";
 
 int UsageError(const std::string& what) {
@@ -553,6 +558,10 @@ int main(int argc, char** argv) {
       ->required();
   rep->add_option("--output,-o", report_output,
                   "the HTML file to write (default: RESULTS_DIR/report.html)");
+  std::vector<std::string> report_figures;
+  rep->add_option("--figure", report_figures,
+                  "for a sweep folder: also plot this sweep.csv figure against each swept key "
+                  "(repeatable; the ranking figure is always plotted)");
 
   std::string exp_scenario, exp_output;
   double exp_load = 0.0, exp_pressure = 0.0, exp_temperature = std::nan(""), exp_speed = 0.0;
@@ -585,7 +594,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run->parsed()) return RunCommand(run_scenario, run_output, dump, run_no_ts, run_report);
-    if (rep->parsed()) return ReportCommand(report_dir, report_output);
+    if (rep->parsed()) return ReportCommand(report_dir, report_output, report_figures);
     if (cal->parsed()) {
       if (cal_meas_opt->count() > 0) {
         return CalibrateMeasurementsCommand(cal_scenario, cal_measurements, cal_output);
