@@ -101,10 +101,29 @@ def _run(cmd, env):
     return p, time.monotonic() - start
 
 
+# The runs each test needs besides its `name` parameter (a scenario's stem).
+NEEDS = {"test_a_warning_run_shows_its_warnings": ["r25b_drum"],
+         "test_sweep_report": ["sweep:" + SWEEP],
+         "test_report_command_is_byte_identical": ["r25b_drum"]}
+
+
+def _needed(session):
+    """The runs the selected tests use (all of them for the whole file; fewer with -k)."""
+    out = set()
+    for item in session.items:
+        callspec = getattr(item, "callspec", None)
+        if callspec is not None and "name" in callspec.params:
+            out.add(callspec.params["name"])
+        out.update(NEEDS.get(getattr(item, "originalname", item.name), []))
+    return out
+
+
 @pytest.fixture(scope="session")
-def runs(tmp_path_factory, tirewear_binary, data_dir):
-    """Every runnable bundled scenario run with --report (and the sweep with sweep --report),
-    two at a time: {name: (CompletedProcess, output folder, seconds)}."""
+def runs(request, tmp_path_factory, tirewear_binary, data_dir):
+    """Every runnable bundled scenario the selected tests need, run with --report (and the
+    sweep with sweep --report), two at a time: {name: (CompletedProcess, output folder,
+    seconds)}."""
+    needed = _needed(request.session)
     out = tmp_path_factory.mktemp("reports")
     env = _env(data_dir)
     jobs = {}
@@ -120,6 +139,7 @@ def runs(tmp_path_factory, tirewear_binary, data_dir):
     jobs[LIFE_TS] = [tirewear_binary, "run", life_ts, "--report", "--output", out / LIFE_TS]
     jobs["sweep:" + SWEEP] = [tirewear_binary, "sweep", ROOT / "scenarios" / f"{SWEEP}.toml",
                               "--threads", "1", "--report", "--output", out / f"{SWEEP}_sweep"]
+    jobs = {n: cmd for n, cmd in jobs.items() if n in needed}
     # The slow ones first so that the pool's two workers finish together.
     order = sorted(jobs, key=lambda n: (not n.startswith("rear_axle") and not n.startswith(LIFE), n))
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
