@@ -274,13 +274,20 @@ def test_a_warning_run_shows_its_warnings(runs, browser, measurements):
 
 
 def test_sweep_report(runs, browser, measurements):
-    """`tirewear sweep --report`: the sweep's report draws its sweep- plot(s)."""
+    """`tirewear sweep --report`: the sweep's report draws its sweep- plot(s) and lists every
+    case's warnings."""
     name = "sweep:" + SWEEP
     page, folder = _open(runs, browser, measurements, name)
     sweep_plots = [p for p in page.plots if p.name.startswith("sweep-")]
     assert sweep_plots, f"{name}: no sweep- plot: {page.plot_names}"
     for p in sweep_plots:
         assert p.data_marks > 0, f"{name}: {p.name} draws nothing"
+    # Every case's warnings (its summary.json) are listed, by code, in the sweep's #warnings.
+    cases = sorted(folder.glob("case_*/summary.json"))
+    assert cases, f"{name}: no case_*/summary.json in {folder}"
+    expected = [w["code"] for c in cases for w in json.loads(c.read_text())["warnings"]]
+    assert sorted(w["code"] for w in page.warnings) == sorted(expected), \
+        f"{name}: #warnings {[w['code'] for w in page.warnings]}, the cases' summary.json {expected}"
 
 
 @pytest.mark.parametrize("name", [LIFE, LIFE_TS])
