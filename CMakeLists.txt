@@ -195,19 +195,32 @@ if(TIREWEAR_BUILD_TESTS)
   endif()
 
   # The Python tests (tests/python/test_*.py, pytest from python3-pytest): one ctest per file,
-  # python.<file stem>, label "scenario" (they run whole scenarios).
+  # python.<file stem>, label "scenario" (they run whole scenarios); test_module.py and
+  # test_report_browser.py run together as python.scenarios, in one pytest process, so that
+  # they share the command line's runs of every bundled scenario (conftest.py cli_runs).
   if(TIREWEAR_PYTHON)
     file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+    set(py_shared ${CMAKE_SOURCE_DIR}/tests/python/test_module.py
+      ${CMAKE_SOURCE_DIR}/tests/python/test_report_browser.py)
+    list(REMOVE_ITEM py_tests ${py_shared})
+    set(py_runs)
     foreach(t ${py_tests})
       get_filename_component(stem ${t} NAME_WE)
       string(REGEX REPLACE "^test_" "" stem ${stem})
+      list(APPEND py_runs "${stem}|${t}")
+    endforeach()
+    list(APPEND py_runs "scenarios|${py_shared}")
+    foreach(run ${py_runs})
+      string(REPLACE "|" ";" run ${run})
+      list(POP_FRONT run stem)
       add_test(NAME python.${stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-        -rs ${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+        -rs ${run} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       # COST: ctest starts the costliest tests first (it has no timings in a fresh build), so
       # that these long runs overlap the many short ones rather than trail them.
       set_tests_properties(python.${stem} PROPERTIES LABELS scenario TIMEOUT 1800 COST 1000
-        ENVIRONMENT "PYTHONPATH=${TIREWEAR_PYTHON_DIR};TIREWEAR_BINARY=$<TARGET_FILE:tirewear>;TIREWEAR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TIREWEAR_DATA_DIR=${TIREWEAR_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+        ENVIRONMENT "PYTHONPATH=${TIREWEAR_PYTHON_DIR};TIREWEAR_BINARY=$<TARGET_FILE:tirewear>;TIREWEAR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TIREWEAR_DATA_DIR=${TIREWEAR_DATA_DIR};TIREWEAR_ARTIFACT_DIR=${CMAKE_BINARY_DIR}/test_artifacts/report;PYTHONDONTWRITEBYTECODE=1")
     endforeach()
+    set_tests_properties(python.scenarios PROPERTIES COST 2000)
   endif()
 
   # The package order holds: tire/ cannot include sim/ (the compiler does not find the

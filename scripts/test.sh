@@ -28,7 +28,9 @@ if [ "${TIREWEAR_SKIP_CLONE:-0}" != "1" ]; then
   clone_root=$(mktemp -d)
   trap 'rm -rf "$clone_root"' EXIT
   git clone --quiet . "$clone_root/tirewear"
-  (cd "$clone_root/tirewear" && cmake --preset release >/dev/null &&
+  # install_deps.sh there gives the clone its own node_modules (the report's libraries, npm ci
+  # from the lockfile); the Debian packages are there already.
+  (cd "$clone_root/tirewear" && scripts/install_deps.sh && cmake --preset release >/dev/null &&
     cmake --build --preset release -j "$jobs" >/dev/null && ctest --preset release -j "$jobs")
 fi
 

@@ -1,7 +1,8 @@
 """The Python module against the command line and against physics (issue 13, must-shows).
 
 - Every bundled scenario: tirewear.load(FILE).run() gives the files `tirewear run FILE` writes,
-  byte for byte (the CLI is the reference: the module must add nothing and lose nothing).
+  byte for byte (the CLI is the reference: the module must add nothing and lose nothing; the
+  CLI's runs are conftest.py's cli_runs, shared with test_report_browser.py).
 - A local sweep, a calibration and a tire fit from Python equal the CLI's.
 - Setting a key moves the figure it should, in the direction (and where the law is exact, by
   the ratio) that the law says, over several points.
@@ -10,6 +11,7 @@
   start and end stamps (time.monotonic), not by a speed threshold.
 """
 
+import concurrent.futures
 import json
 import os
 import pathlib
@@ -27,36 +29,41 @@ ROOT = pathlib.Path(os.environ.get("TIREWEAR_SOURCE_DIR", pathlib.Path(__file__)
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
 
 
-def _uses_data_dir(path):
-    return '"data:' in path.read_text(encoding="utf-8")
-
-
 # -- module == CLI ------------------------------------------------------------------------------
-@pytest.mark.parametrize("scenario", SCENARIOS, ids=[p.stem for p in SCENARIOS])
-def test_module_equals_cli_for_every_bundled_scenario(scenario, tirewear_binary, data_dir, tmp_path):
-    if _uses_data_dir(scenario) and data_dir is None:
-        pytest.skip(f"{scenario.name} reads the external data folder, which is absent")
-    rel = os.path.relpath(scenario, ROOT)
-    out = tmp_path / "cli"
-    # The CLI runs in a process of its own while the module runs here (the GIL is released), so
-    # the two share the machine's cores.
-    cli = subprocess.Popen(
-        [str(tirewear_binary), "run", rel, "--output", str(out)],
-        cwd=ROOT,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+@pytest.fixture(scope="session")
+def module_runs(cli_runs):
+    """tirewear.load(FILE).run() of every scenario the CLI ran (conftest.py cli_runs), FILE
+    relative to the checkout as the CLI got it, two runs at a time on two threads (the GIL is
+    released while the engine runs): {stem: Result or the exception}."""
+    names = [p.stem for p in SCENARIOS if p.stem in cli_runs]
+
+    def one(stem):
+        try:
+            return tirewear.load(f"scenarios/{stem}.toml").run()
+        except Exception as e:  # noqa: BLE001 (reported by the test of that scenario)
+            return e
+
     cwd = os.getcwd()
-    os.chdir(ROOT)
+    os.chdir(ROOT)  # relative file keys resolve as for the CLI, which ran from the checkout
     try:
-        result = tirewear.load(rel).run()
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+            return dict(zip(names, pool.map(one, names)))
     finally:
         os.chdir(cwd)
-    stdout, stderr = cli.communicate()
-    assert cli.returncode == 0, stderr
-    # The folder also holds the result set's marker (.tirewear-result-set, io/output_file.h).
-    written = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_module_equals_cli_for_every_bundled_scenario(scenario, cli_runs, module_runs):
+    if scenario.stem not in cli_runs:
+        pytest.skip(f"{scenario.name} reads the external data folder, which is absent")
+    proc, out, _ = cli_runs[scenario.stem]
+    assert proc.returncode == 0, proc.stderr
+    result = module_runs[scenario.stem]
+    if isinstance(result, Exception):
+        raise result
+    # The folder also holds the result set's marker (.tirewear-result-set, io/output_file.h) and
+    # the report (--report), which the module writes only when asked (tirewear.report).
+    written = sorted(p.name for p in out.iterdir() if not p.name.startswith(".") and p.name != "report.html")
     assert sorted(result.files) == written
     for name in written:
         assert result.files[name] == (out / name).read_text(encoding="utf-8"), name

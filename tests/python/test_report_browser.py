@@ -1,6 +1,7 @@
 """Every bundled scenario's HTML report (docs/report.md) in Debian's headless Chromium (issue 14).
 
-For each scenarios/*.toml: `tirewear run FILE --report --output TMP`, then the report opens in
+For each scenarios/*.toml: `tirewear run FILE --report --output TMP` (conftest.py's cli_runs,
+shared with test_module.py), then the report opens in
 headless Chromium (tests/python/report_browser.py, selenium + chromium-driver) and
 
 - the browser console has no error (SEVERE entry, uncaught exception, unhandled rejection),
@@ -35,39 +36,19 @@ Scenarios naming "data:" files (directly or through their sweep base) skip, sayi
 the data folder (TIREWEAR_DATA_DIR) is absent. The runs go two at a time (the CI's 2 cores).
 """
 
-import concurrent.futures
 import json
 import os
 import pathlib
-import subprocess
 import sys
-import time
-import tomllib
 
 import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import report_browser  # noqa: E402
+from conftest import LIFE, LIFE_TS, SWEEP, run_env, run_timed  # noqa: E402
 
 ROOT = pathlib.Path(os.environ.get("TIREWEAR_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
-LIFE = "passenger_car_r117_life"
-LIFE_TS = "life_timeseries"
-SWEEP = "r25b_load_sweep"
-# The life scenario with a 10 Hz time series: a sweep file with only a base runs the base with
-# the file's own sections laid over it (README "Sweeps"); its file keys resolve from this file.
-LIFE_TIMESERIES = """[scenario]
-name = "life_timeseries"
-
-[output]
-timeseries_rate_hz = 10.0
-
-[car]
-file = "{car}"
-
-[sweep]
-base = "{base}"
-"""
 MAX_LIFE_REPORT_BYTES = 3_000_000  # issue 14: a 40,000 km projection's report under a few MB
 MIN_SCREENSHOT_BYTES = 10_000
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -76,77 +57,10 @@ _why = report_browser.available()
 pytestmark = pytest.mark.skipif(_why is not None, reason=_why or "")
 
 
-def uses_data_dir(path):
-    """Whether a scenario file names a "data:" file, itself or through its [sweep] base."""
-    path = pathlib.Path(path)
-    if "data:" in path.read_text():
-        return True
-    with open(path, "rb") as f:
-        doc = tomllib.load(f)
-    base = doc.get("sweep", {}).get("base")
-    return bool(base) and uses_data_dir(path.parent / base)
-
-
-def _env(data_dir):
-    env = dict(os.environ)
-    if data_dir is not None:
-        env["TIREWEAR_DATA_DIR"] = str(data_dir)
-    return env
-
-
-def _run(cmd, env):
-    """Runs cmd; returns (CompletedProcess, seconds)."""
-    start = time.monotonic()
-    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, env=env)
-    return p, time.monotonic() - start
-
-
-# The runs each test needs besides its `name` parameter (a scenario's stem).
-NEEDS = {"test_a_warning_run_shows_its_warnings": ["r25b_drum"],
-         "test_sweep_report": ["sweep:" + SWEEP],
-         "test_report_command_is_byte_identical": ["r25b_drum"]}
-
-
-def _needed(session):
-    """The runs the selected tests use (all of them for the whole file; fewer with -k)."""
-    out = set()
-    for item in session.items:
-        callspec = getattr(item, "callspec", None)
-        if callspec is not None and "name" in callspec.params:
-            out.add(callspec.params["name"])
-        out.update(NEEDS.get(getattr(item, "originalname", item.name), []))
-    return out
-
-
 @pytest.fixture(scope="session")
-def runs(request, tmp_path_factory, tirewear_binary, data_dir):
-    """Every runnable bundled scenario the selected tests need, run with --report (and the
-    sweep with sweep --report), two at a time: {name: (CompletedProcess, output folder,
-    seconds)}."""
-    needed = _needed(request.session)
-    out = tmp_path_factory.mktemp("reports")
-    env = _env(data_dir)
-    jobs = {}
-    for s in SCENARIOS:
-        if data_dir is None and uses_data_dir(s):
-            continue
-        jobs[s.stem] = [tirewear_binary, "run", s, "--report", "--output", out / s.stem]
-    # The life scenario writes no timeseries.csv (timeseries_rate_hz = 0); its variant at 10 Hz
-    # (about 50,000 rows, 29 MB) is the large run whose time series the report decimates.
-    life_ts = out / "life_timeseries.toml"
-    life_ts.write_text(LIFE_TIMESERIES.format(base=ROOT / "scenarios" / f"{LIFE}.toml",
-                                              car=ROOT / "scenarios" / "vehicles" / "c_segment_car.toml"))
-    jobs[LIFE_TS] = [tirewear_binary, "run", life_ts, "--report", "--output", out / LIFE_TS]
-    jobs["sweep:" + SWEEP] = [tirewear_binary, "sweep", ROOT / "scenarios" / f"{SWEEP}.toml",
-                              "--threads", "1", "--report", "--output", out / f"{SWEEP}_sweep"]
-    jobs = {n: cmd for n, cmd in jobs.items() if n in needed}
-    # The slow ones first so that the pool's two workers finish together.
-    order = sorted(jobs, key=lambda n: (not n.startswith("rear_axle") and not n.startswith(LIFE), n))
-    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-        futures = {n: pool.submit(_run, jobs[n], env) for n in order}
-        done = {n: f.result() for n, f in futures.items()}
-    folders = {n: pathlib.Path(jobs[n][-1]) for n in jobs}
-    return {n: (done[n][0], folders[n], done[n][1]) for n in jobs}
+def runs(cli_runs):
+    """The command line's runs of conftest.py (shared with test_module.py)."""
+    return cli_runs
 
 
 @pytest.fixture(scope="session")
@@ -309,7 +223,7 @@ def test_report_command_is_byte_identical(runs, tirewear_binary, tmp_path, data_
     proc, folder, _ = runs["r25b_drum"]
     assert proc.returncode == 0
     again = tmp_path / "again.html"
-    p, _ = _run([tirewear_binary, "report", folder, "--output", again], _env(data_dir))
+    p, _ = run_timed([tirewear_binary, "report", folder, "--output", again], run_env(data_dir))
     assert p.returncode == 0, p.stderr
     assert again.read_bytes() == (folder / "report.html").read_bytes()
 
