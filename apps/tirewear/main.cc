@@ -228,6 +228,7 @@ int SweepCommand(const std::string& scenario_path, int threads, std::string outp
     // Written beside sweep.csv once the sweep's set is published (jobs::RunSweep publishes).
     jobs::ReportOptions options;
     options.ranking_figure = spec.figure;
+    options.figures = spec.report_figures;
     const std::string written = jobs::WriteReport(output, "", options);
     std::cout << "report: " << written << "\n";
   }

@@ -145,8 +145,8 @@ class Result:
         #: {figure name: value}, the names of sweeps and summary.json ("total.mass_loss_g",
         #: "run1.friction_energy_j", "left.total.mg_per_km", "abrasion_figures.mg_per_km").
         self.figures = dict(d["figures"])
-        #: {file name: text}: summary.json, wear_profile.csv and timeseries.csv (when recorded),
-        #: byte for byte what `tirewear run` writes.
+        #: {file name: text}: summary.json, wear_profile.csv, timeseries.csv (when recorded) and
+        #: scenario.toml (the resolved scenario): byte for byte what `tirewear run` writes.
         self.files = dict(d["files"])
         #: summary.json as a dict.
         self.summary = json.loads(self.files["summary.json"])

@@ -40,6 +40,7 @@ import json
 import os
 import pathlib
 import sys
+import tomllib
 
 import pytest
 
@@ -194,6 +195,14 @@ def test_sweep_report(runs, browser, measurements):
     page, folder = _open(runs, browser, measurements, name)
     sweep_plots = [p for p in page.plots if p.name.startswith("sweep-")]
     assert sweep_plots, f"{name}: no sweep- plot: {page.plot_names}"
+    # The ranking figure and every [sweep] report_figures entry of the sweep file get a plot
+    # (plot names: the figure with '.' written '_', docs/report.md).
+    with open(ROOT / "scenarios" / f"{SWEEP}.toml", "rb") as f:
+        spec = tomllib.load(f)["sweep"]
+    for figure in [spec.get("figure", "total.mass_loss_g")] + spec.get("report_figures", []):
+        plot = "sweep-" + figure.replace(".", "_")
+        assert any(n == plot or n.startswith(plot + "-") for n in page.plot_names), \
+            f"{name}: no plot {plot} for {figure}: {page.plot_names}"
     for p in sweep_plots:
         assert p.data_marks > 0, f"{name}: {p.name} draws nothing"
     # Every case's warnings (its summary.json) are listed, by code, in the sweep's #warnings.

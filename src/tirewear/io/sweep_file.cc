@@ -259,7 +259,7 @@ bool IsFigure(const std::string& figure, const std::vector<std::string>& phases,
 }
 
 void CheckFigure(const toml::table& root, const std::string& figure, const std::string& source,
-                 int line) {
+                 int line, const std::string& key = "sweep.figure") {
   const std::vector<std::string> phases = ReportedPhases(root);
   const bool has_projection = root.get_as<toml::table>("projection") != nullptr;
   if (IsFigure(figure, phases, has_projection)) return;
@@ -283,7 +283,7 @@ void CheckFigure(const toml::table& root, const std::string& figure, const std::
     for (const auto f : kSweepProjectionSpreadFigures) pf += ", " + std::string(f);
     what += fmt::format(", or projection.FIELD with FIELD one of {}", pf);
   }
-  throw InputError(source, line, "sweep.figure", what);
+  throw InputError(source, line, key, what);
 }
 
 std::string ChoiceOf(const toml::table& sweep, const std::string& key,
@@ -356,9 +356,11 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
   }
   for (const auto& [k, v] : *sweep) {
     const std::string key(k.str());
-    if (key != "mode" && key != "figure" && key != "goal" && key != "values" && key != "base") {
+    if (key != "mode" && key != "figure" && key != "goal" && key != "values" && key != "base" &&
+        key != "report_figures") {
       throw InputError(source, LineOf(v), "sweep." + key,
-                       "unknown key (known keys: base, mode, figure, goal, values)");
+                       "unknown key (known keys: base, mode, figure, goal, values, "
+                       "report_figures)");
     }
   }
 
@@ -495,6 +497,25 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
                      fmt::format("the sweep has more than {} cases", kMaxSweepCases));
   }
   CheckFigure(base, spec.figure, source, figure_line);
+  if (const toml::node* rf = sweep->get("report_figures")) {
+    const toml::array* list = rf->as_array();
+    if (list == nullptr) {
+      throw InputError(
+          source, LineOf(*rf), "sweep.report_figures",
+          fmt::format("expected a list of figure names, got {}", WithArticle(TypeName(*rf))));
+    }
+    for (const toml::node& f : *list) {
+      const auto* name = f.as_string();
+      if (name == nullptr) {
+        throw InputError(source, LineOf(f), "sweep.report_figures",
+                         fmt::format("expected a figure name (a string such as "
+                                     "\"total.friction_energy_j\"), got {}",
+                                     WithArticle(TypeName(f))));
+      }
+      CheckFigure(base, name->get(), source, LineOf(f), "sweep.report_figures");
+      spec.report_figures.push_back(name->get());
+    }
+  }
 
   const toml::table* scenario_table = base.get_as<toml::table>("scenario");
   const auto* name_node = scenario_table ? scenario_table->get_as<std::string>("name") : nullptr;

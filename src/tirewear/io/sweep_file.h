@@ -5,6 +5,7 @@
 //   mode = "grid"                  # "grid" (default) or "list"
 //   figure = "total.mass_loss_g"   # the figure cases are ranked by (default shown)
 //   goal = "min"                   # "min" (default) or "max"
+//   report_figures = ["total.friction_energy_j"]   # optional: more figures in the HTML report
 //   [sweep.values]
 //   "rig.load_n" = [900.0, 978.6, 1100.0]
 //   "tire.pressure_kpa" = [70.0, 82.74]
@@ -113,8 +114,11 @@ struct SweepSpec {
   std::string mode = "grid";                 ///< "grid" or "list"
   std::string figure = "total.mass_loss_g";  ///< ranking figure
   std::string goal = "min";                  ///< "min" or "max"
-  std::vector<std::string> keys;             ///< swept keys, in file order
-  std::vector<SweepCase> cases;              ///< in case-index order
+  /// [sweep] report_figures: more figures the sweep's HTML report plots against each swept key
+  /// (checked as `figure` is), in file order.
+  std::vector<std::string> report_figures;
+  std::vector<std::string> keys;  ///< swept keys, in file order
+  std::vector<SweepCase> cases;   ///< in case-index order
 };
 
 /// A dotted scenario key set to a number by SetScenarioKeys; source and line name where the

@@ -304,7 +304,9 @@ TEST(SweepFile, EveryBadSweepIsRefusedWithFileLineKeyAndExpectation) {
        "[sweep]\nfigure = \"projection.mass_loss_g\"\n[sweep.values]\n\"rig.load_n\" = [1.0]\n",
        "figure =", "unknown figure \"projection.mass_loss_g\""},
       {"unknown sweep key", "[sweep]\nmdoe = \"grid\"\n[sweep.values]\n\"rig.load_n\" = [1.0]\n",
-       "mdoe", "key 'sweep.mdoe': unknown key (known keys: base, mode, figure, goal, values)"},
+       "mdoe",
+       "key 'sweep.mdoe': unknown key (known keys: base, mode, figure, goal, values, "
+       "report_figures)"},
       {"no values", "[sweep]\nmode = \"grid\"\n", "[sweep]",
        "key 'sweep.values': missing [sweep.values] table"},
       {"empty values", "[sweep]\n[sweep.values]\n", "[sweep.values]",
@@ -552,6 +554,26 @@ TEST(ScenarioValues, RunnableTextOfAPlainFileIsTheFileItself) {
   EXPECT_EQ(b.text, kBase);
   EXPECT_EQ(b.source, (dir / "mini.toml").lexically_normal().string());
   std::filesystem::remove_all(dir);
+}
+
+TEST(SweepFile, ReportFiguresAreReadAndCheckedAsTheRankingFigure) {
+  const std::string ok = kBase +
+                         "[sweep]\nreport_figures = [\"total.friction_energy_j\", "
+                         "\"abrasion.mass_loss_g\"]\n[sweep.values]\n\"rig.load_n\" = [1.0]\n";
+  const SweepSpec spec = ParseSweep(ok, "s.toml");
+  EXPECT_THAT(spec.report_figures,
+              ::testing::ElementsAre("total.friction_energy_j", "abrasion.mass_loss_g"));
+  const std::string bad = kBase +
+                          "[sweep]\nreport_figures = [\"total.friction_energy_j\",\n"
+                          "  \"nowhere.mass_loss_g\"]\n[sweep.values]\n\"rig.load_n\" = [1.0]\n";
+  try {
+    ParseSweep(bad, "s.toml");
+    FAIL() << "an unknown report figure was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "sweep.report_figures");
+    EXPECT_EQ(e.line(), LineWith(bad, "nowhere"));
+    EXPECT_THAT(e.detail(), HasSubstr("unknown figure \"nowhere.mass_loss_g\""));
+  }
 }
 
 }  // namespace
