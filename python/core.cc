@@ -30,6 +30,7 @@
 #include "tirewear/io/scenario_file.h"
 #include "tirewear/io/sweep_file.h"
 #include "tirewear/io/tir_file.h"
+#include "tirewear/io/toml_text.h"
 #include "tirewear/jobs/calibration.h"
 #include "tirewear/jobs/report.h"
 #include "tirewear/jobs/sweep.h"
@@ -364,6 +365,9 @@ PYBIND11_MODULE(_core, m) {
         return std::make_shared<ScenarioHandle>(
             Parse(std::move(t.text), std::move(t.source), std::move(t.base_dir)));
       },
+      py::arg("path"));
+  m.def(
+      "read_scenario_text", [](const std::string& path) { return io::ReadScenarioText(path); },
       py::arg("path"));
   m.def(
       "dict_to_toml", [](const py::dict& d) { return DictToToml(d); }, py::arg("d"));

@@ -297,9 +297,8 @@ def _sweep_source(source, values, mode, figure, goal):
     if isinstance(source, Scenario):
         return source.text, source.source, source.base_dir
     path = os.fspath(source)
-    with open(path, encoding="utf-8") as f:
-        text = f.read()
-    return text, path, os.path.dirname(path)
+    # The engine's reader: a regular file within the size limit, else InputError naming it.
+    return _core.read_scenario_text(path), path, os.path.dirname(path)
 
 
 def sweep(

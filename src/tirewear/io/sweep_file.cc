@@ -170,6 +170,21 @@ void SetKey(toml::table& root, const std::vector<Component>& comps, const toml::
   });
 }
 
+/// The sections of a sweep file beside [sweep] laid over its base scenario key by key (a
+/// section the base lacks, or a non-table value, replaces it whole): how sweep.base composes.
+void LayOver(toml::table& base, const toml::table& sweep_file) {
+  for (const auto& [k, v] : sweep_file) {
+    if (k.str() == "sweep") continue;
+    auto* into = base.get_as<toml::table>(k.str());
+    const auto* from = v.as_table();
+    if (into != nullptr && from != nullptr) {
+      for (const auto& [kk, vv] : *from) into->insert_or_assign(kk, vv);
+    } else {
+      base.insert_or_assign(k, v);
+    }
+  }
+}
+
 std::string Printed(const toml::node& v) {
   switch (v.type()) {
     case toml::node_type::integer:
@@ -415,16 +430,7 @@ SweepSpec ParseSweep(std::string_view text, const std::string& source) {
     // The safe reader (a regular file within the TOML size limit); its errors name the base
     // file and the key sweep.base, a syntax error the base file's line.
     base = ParseToml(ReadScenarioText(file, "sweep.base"), file);
-    for (const auto& [k, v] : root) {
-      if (k.str() == "sweep") continue;
-      auto* into = base.get_as<toml::table>(k.str());
-      const auto* from = v.as_table();
-      if (into != nullptr && from != nullptr) {
-        for (const auto& [kk, vv] : *from) into->insert_or_assign(kk, vv);
-      } else {
-        base.insert_or_assign(k, v);
-      }
-    }
+    LayOver(base, root);
   } else {
     base = root;
   }
@@ -668,16 +674,7 @@ RunnableText ReadRunnableText(const std::string& path) {
   }
   // Sections beside [sweep] lay over the base key by key, as ParseSweep builds the cases.
   toml::table merged = ParseToml(ReadScenarioText(file), file);
-  for (const auto& [k, v] : root) {
-    if (k.str() == "sweep") continue;
-    auto* into = merged.get_as<toml::table>(k.str());
-    const auto* from = v.as_table();
-    if (into != nullptr && from != nullptr) {
-      for (const auto& [kk, vv] : *from) into->insert_or_assign(kk, vv);
-    } else {
-      merged.insert_or_assign(k, v);
-    }
-  }
+  LayOver(merged, root);
   return {Serialize(merged), path, dir.string()};
 }
 

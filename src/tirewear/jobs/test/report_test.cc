@@ -114,7 +114,7 @@ class Report : public tirewear::cli_test::TempDirTest {
     for (const char* f : {"vega/build/vega.min.js", "vega-lite/build/vega-lite.min.js",
                           "vega-embed/build/vega-embed.min.js"}) {
       fs::create_directories((web / f).parent_path());
-      std::ofstream(web / f) << "var stub = \"</script>\";\n";
+      std::ofstream(web / f) << "var stand_in = \"</script>\";\n";
     }
     options_.web_dir = web.string();
     ::setenv("TIREWEAR_WEB_DIR", web.c_str(), 1);  // for `tirewear report` started here
@@ -225,7 +225,7 @@ TEST_F(Report, ShowsTheWarningsAndTheScenario) {
   EXPECT_THAT(html, HasSubstr("<details id=\"scenario\"><summary>Scenario</summary>"));
   EXPECT_THAT(html, HasSubstr(HtmlEscape(ReadFile(run / "scenario.toml"))));
   // The stand-in library's "</script>" is written so that it does not close its element.
-  EXPECT_THAT(html, HasSubstr("var stub = \"<\\/script>\";"));
+  EXPECT_THAT(html, HasSubstr("var stand_in = \"<\\/script>\";"));
   for (const char* plot :
        {"profile-tire", "depthmap-tire", "ts-speed", "ts-temperatures", "ts-cumulative-mass"}) {
     EXPECT_THAT(html, HasSubstr(std::string("class=\"tw-plot\" id=\"plot-") + plot + "\""));
