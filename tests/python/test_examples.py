@@ -79,9 +79,9 @@ def test_crane():
     assert [int(a) for a, _, _ in axles] == [1, 2, 3, 4, 5, 6], out  # the crane has six axles
     assert all(float(l) > 0 and float(r) > 0 for _, l, r in axles), out
     (total,) = numbers(r"all 12 tires: " + NUMBER + " g", out)
-    # The total is the sum of the wheels (summary.json lateral_wear, docs/multi_axle.md); each
-    # wheel printed to 0.01 g.
-    assert total == pytest.approx(sum(float(l) + float(r) for _, l, r in axles), abs=0.2), out
+    # The total is the sum of the wheels (summary.json lateral_wear, docs/multi_axle.md). The
+    # band is the printing's rounding: 12 wheels to 0.01 g (0.005 each) and the total to 0.1 g.
+    assert total == pytest.approx(sum(float(l) + float(r) for _, l, r in axles), abs=12 * 0.005 + 0.05), out
 
 
 def test_car():
@@ -90,13 +90,15 @@ def test_car():
                                       + NUMBER + " mg/km/t", out)
     assert mg > 0 and mg_km > 0 and mg_km_t > 0, out
     ((km, _),) = numbers(NUMBER + " km in " + NUMBER + " s", out)
-    # mg/km is the mass over the distance (both printed rounded: 0.1 mg, 0.01 km).
-    assert mg_km == pytest.approx(mg / km, rel=0.01), out
+    # mg/km is the mass over the distance. The band is the printing's rounding: 0.05 mg of the
+    # mass, 0.005 km of the distance, 0.05 of the mg/km, relative to each.
+    assert mg_km == pytest.approx(mg / km, rel=0.05 / mg + 0.005 / km + 0.05 / mg_km), out
     tires = re.findall(r"^\s+(front_left|front_right|rear_left|rear_right)\s+" + NUMBER + " mg/km",
                        out, re.M)
     assert [t for t, _ in tires] == ["front_left", "front_right", "rear_left", "rear_right"], out
-    # The car's mg/km is the sum of its four tires' (docs/abrasion.md), each printed to 0.1.
-    assert mg_km == pytest.approx(sum(float(v) for _, v in tires), abs=0.3), out
+    # The car's mg/km is the sum of its four tires' (docs/abrasion.md); the band is the printing's
+    # rounding, 0.05 for each tire and for the car.
+    assert mg_km == pytest.approx(sum(float(v) for _, v in tires), abs=5 * 0.05), out
     assert "front_left_fy_n" in out, out  # the DataFrame
     profile = re.search(r"front_left worn depth \[um\] by strip: (.*)", out)
     depths = [float(v) for v in profile.group(1).split()]

@@ -308,6 +308,9 @@ def test_missing_file_raises_input_error(tmp_path):
     with pytest.raises(tirewear.InputError) as e:
         tirewear.load(tmp_path / "absent.toml")
     assert e.value.file == str(tmp_path / "absent.toml")
+    with pytest.raises(tirewear.InputError) as e:
+        tirewear.sweep(tmp_path / "absent_sweep.toml")
+    assert e.value.file == str(tmp_path / "absent_sweep.toml")
 
 
 # -- the GIL -----------------------------------------------------------------------------------
